@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.25)
+project(munes VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(MUNES_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MUNES_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+
+include(cmake/RosBag.cmake)
+
+configure_file(include/munes/core/version.hpp.in
+               ${CMAKE_BINARY_DIR}/generated/munes/core/version.hpp @ONLY)
+
+# ---------------------------------------------------------------- library
+# One static library, ROS-free. Each module is a folder under src/.
+file(GLOB_RECURSE MUNES_LIB_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/src/core/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/sim/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/baro/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/odometry/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/voxel/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/planning/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/eval/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
+list(FILTER MUNES_LIB_SOURCES EXCLUDE REGEX "/src/io/rosbag/")
+add_library(munes STATIC ${MUNES_LIB_SOURCES})
+target_compile_features(munes PUBLIC cxx_std_20)
+target_include_directories(munes PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
+target_link_libraries(munes PUBLIC Eigen3::Eigen TBB::tbb yaml-cpp spdlog::spdlog
+                      nlohmann_json::nlohmann_json PRIVATE embree)
+target_compile_options(munes PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# ---------------------------------------------------------------- ROS1 bag adapter
+# ROS1 message headers do not compile as C++20: this adapter is C++17 and
+# exposes only plain munes types (include/munes/io/bag.hpp).
+file(GLOB MUNES_ROSBAG_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/rosbag/*.cpp)
+add_library(munes_rosbag STATIC ${MUNES_ROSBAG_SOURCES})
+set_target_properties(munes_rosbag PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_include_directories(munes_rosbag PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
+target_link_libraries(munes_rosbag PUBLIC Eigen3::Eigen PRIVATE munes_ros_deps)
+
+# ---------------------------------------------------------------- CLI
+file(GLOB MUNES_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(munes_cli ${MUNES_CLI_SOURCES})
+set_target_properties(munes_cli PROPERTIES OUTPUT_NAME munes)
+target_link_libraries(munes_cli PRIVATE munes munes_rosbag)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(munes_cli PRIVATE CLI11::CLI11)
+endif()
+
+# ---------------------------------------------------------------- tests, benchmarks
+if(MUNES_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MUNES_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,39 @@
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "munes/io/bag.hpp"
+
+namespace munes::cli {
+
+int run_bag_info(const BagInfoOptions& o) {
+  const io::BagInfo info = io::read_bag_info(o.path);
+  if (o.json) {
+    nlohmann::json j;
+    j["path"] = info.path;
+    j["size_bytes"] = info.size_bytes;
+    j["messages"] = info.messages;
+    j["start"] = info.start;
+    j["end"] = info.end;
+    j["duration_s"] = info.duration();
+    for (const auto& t : info.topics)
+      j["topics"].push_back({{"topic", t.topic}, {"type", t.type}, {"count", t.count},
+                             {"rate_hz", t.rate_hz()}});
+    std::cout << j.dump(2) << "\n";
+    return kOk;
+  }
+  std::printf("path:        %s\n", info.path.c_str());
+  std::printf("size:        %.1f MB\n", info.size_bytes / 1e6);
+  std::printf("duration:    %.2f s\n", info.duration());
+  std::printf("start:       %.6f\n", info.start);
+  std::printf("end:         %.6f\n", info.end);
+  std::printf("messages:    %llu\n", static_cast<unsigned long long>(info.messages));
+  std::printf("topics:\n");
+  for (const auto& t : info.topics)
+    std::printf("  %-24s %8llu msgs @ %7.2f Hz : %s\n", t.topic.c_str(),
+                static_cast<unsigned long long>(t.count), t.rate_hz(), t.type.c_str());
+  return kOk;
+}
+
+}  // namespace munes::cli

@@ -1,0 +1,1 @@
+#include <munes/core/version.hpp>

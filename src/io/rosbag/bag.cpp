@@ -1,0 +1,383 @@
+// ROS1 bag adapter, compiled as C++17 (ROS1 message headers are not C++20).
+#include "munes/io/bag.hpp"
+
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Path.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/FluidPressure.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/PointField.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <optional>
+
+#include "munes/core/error.hpp"
+
+namespace munes::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+ros::Time to_ros(double stamp) {
+  if (!(stamp >= 0) || !std::isfinite(stamp)) stamp = 0;
+  const double sec = std::floor(stamp);
+  auto nsec = static_cast<std::uint32_t>(std::llround((stamp - sec) * 1e9));
+  auto s = static_cast<std::uint32_t>(sec);
+  if (nsec >= 1000000000u) {
+    nsec -= 1000000000u;
+    ++s;
+  }
+  return ros::Time(s, nsec);
+}
+
+std::string bag_error(const std::string& path, const std::exception& e) {
+  std::string what = e.what();
+  for (char& c : what)
+    if (c == '\n') c = ' ';
+  return "cannot read bag '" + path + "': " + what;
+}
+
+void check_readable(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError("bag '" + path + "' does not exist");
+  if (fs::is_directory(path, ec)) throw InputError("bag '" + path + "' is a directory");
+}
+
+/// Reads one numeric field of a PointCloud2 point as double.
+struct FieldReader {
+  std::uint32_t offset = 0;
+  std::uint8_t datatype = 0;
+  bool valid = false;
+
+  double read(const std::uint8_t* p) const {
+    using F = sensor_msgs::PointField;
+    p += offset;
+    switch (datatype) {
+      case F::INT8: { std::int8_t v; std::memcpy(&v, p, 1); return v; }
+      case F::UINT8: { std::uint8_t v; std::memcpy(&v, p, 1); return v; }
+      case F::INT16: { std::int16_t v; std::memcpy(&v, p, 2); return v; }
+      case F::UINT16: { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
+      case F::INT32: { std::int32_t v; std::memcpy(&v, p, 4); return v; }
+      case F::UINT32: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
+      case F::FLOAT32: { float v; std::memcpy(&v, p, 4); return v; }
+      case F::FLOAT64: { double v; std::memcpy(&v, p, 8); return v; }
+      default: return std::nan("");
+    }
+  }
+  bool is_integer() const {
+    using F = sensor_msgs::PointField;
+    return datatype != F::FLOAT32 && datatype != F::FLOAT64;
+  }
+};
+
+std::uint32_t field_size(std::uint8_t datatype) {
+  using F = sensor_msgs::PointField;
+  switch (datatype) {
+    case F::INT8: case F::UINT8: return 1;
+    case F::INT16: case F::UINT16: return 2;
+    case F::INT32: case F::UINT32: case F::FLOAT32: return 4;
+    case F::FLOAT64: return 8;
+    default: return 0;
+  }
+}
+
+std::optional<FieldReader> find_field(const sensor_msgs::PointCloud2& msg,
+                                      std::initializer_list<const char*> names) {
+  for (const char* name : names) {
+    for (const auto& f : msg.fields) {
+      if (f.name == name && field_size(f.datatype) > 0 &&
+          f.offset + field_size(f.datatype) <= msg.point_step) {
+        return FieldReader{f.offset, f.datatype, true};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------ info
+
+BagInfo read_bag_info(const std::string& path) {
+  check_readable(path);
+  BagInfo info;
+  info.path = path;
+  info.size_bytes = fs::file_size(path);
+  try {
+    rosbag::Bag bag;
+    bag.open(path, rosbag::bagmode::Read);
+    rosbag::View view(bag);
+    std::map<std::string, BagTopicInfo> topics;
+    for (const rosbag::ConnectionInfo* c : view.getConnections()) {
+      auto& t = topics[c->topic];
+      t.topic = c->topic;
+      t.type = c->datatype;
+    }
+    bool first = true;
+    for (const rosbag::MessageInstance& m : view) {
+      const double stamp = m.getTime().toSec();
+      auto& t = topics[m.getTopic()];
+      if (t.count == 0) t.first_stamp = stamp;
+      t.last_stamp = stamp;
+      ++t.count;
+      ++info.messages;
+      if (first) info.start = stamp;
+      first = false;
+      info.end = std::max(info.end, stamp);
+    }
+    for (auto& [name, t] : topics) info.topics.push_back(t);
+    bag.close();
+  } catch (const std::exception& e) {
+    throw InputError(bag_error(path, e));
+  }
+  return info;
+}
+
+// ------------------------------------------------------------------ writer
+
+struct BagWriter::Impl {
+  std::string path;
+  std::string part;
+  rosbag::Bag bag;
+  bool open = false;
+  std::uint32_t scan_seq = 0;
+  std::uint32_t pressure_seq = 0;
+};
+
+BagWriter::BagWriter(const std::string& path) : impl_(std::make_unique<Impl>()) {
+  impl_->path = path;
+  impl_->part = path + ".part";
+  try {
+    impl_->bag.open(impl_->part, rosbag::bagmode::Write);
+  } catch (const std::exception& e) {
+    throw InputError("cannot write bag '" + path + "': " + e.what());
+  }
+  impl_->open = true;
+}
+
+BagWriter::~BagWriter() {
+  if (impl_ && impl_->open) {
+    try {
+      impl_->bag.close();
+    } catch (...) {
+    }
+    std::error_code ec;
+    fs::remove(impl_->part, ec);
+  }
+}
+
+void BagWriter::write_scan(const std::string& topic, const Scan& scan) {
+  sensor_msgs::PointCloud2 msg;
+  msg.header.stamp = to_ros(scan.stamp);
+  msg.header.frame_id = scan.frame_id;
+  msg.header.seq = impl_->scan_seq++;
+  msg.height = 1;
+  msg.width = static_cast<std::uint32_t>(scan.points.size());
+  auto field = [](const char* name, std::uint32_t offset, std::uint8_t type) {
+    sensor_msgs::PointField f;
+    f.name = name;
+    f.offset = offset;
+    f.datatype = type;
+    f.count = 1;
+    return f;
+  };
+  using F = sensor_msgs::PointField;
+  msg.fields = {field("x", 0, F::FLOAT32),         field("y", 4, F::FLOAT32),
+                field("z", 8, F::FLOAT32),         field("intensity", 12, F::FLOAT32),
+                field("ring", 16, F::UINT16),      field("time", 18, F::FLOAT32)};
+  msg.is_bigendian = false;
+  msg.point_step = 22;
+  msg.row_step = msg.point_step * msg.width;
+  msg.is_dense = true;
+  msg.data.resize(static_cast<std::size_t>(msg.row_step));
+  std::uint8_t* out = msg.data.data();
+  for (const PointXYZIRT& p : scan.points) {
+    std::memcpy(out + 0, &p.x, 4);
+    std::memcpy(out + 4, &p.y, 4);
+    std::memcpy(out + 8, &p.z, 4);
+    std::memcpy(out + 12, &p.intensity, 4);
+    std::memcpy(out + 16, &p.ring, 2);
+    std::memcpy(out + 18, &p.time, 4);
+    out += 22;
+  }
+  impl_->bag.write(topic, msg.header.stamp, msg);
+}
+
+void BagWriter::write_pressure(const std::string& topic, const PressureSample& sample,
+                               const std::string& frame_id) {
+  sensor_msgs::FluidPressure msg;
+  msg.header.stamp = to_ros(sample.stamp);
+  msg.header.frame_id = frame_id;
+  msg.header.seq = impl_->pressure_seq++;
+  msg.fluid_pressure = sample.pressure_pa;
+  msg.variance = sample.variance;
+  impl_->bag.write(topic, msg.header.stamp, msg);
+}
+
+void BagWriter::write_path(const std::string& topic, double stamp,
+                           const std::vector<StampedPose>& poses) {
+  nav_msgs::Path msg;
+  msg.header.stamp = to_ros(stamp);
+  msg.header.frame_id = "map";
+  for (const StampedPose& p : poses) {
+    geometry_msgs::PoseStamped ps;
+    ps.header.stamp = to_ros(p.stamp);
+    ps.header.frame_id = "map";
+    ps.pose.position.x = p.position.x();
+    ps.pose.position.y = p.position.y();
+    ps.pose.position.z = p.position.z();
+    ps.pose.orientation.x = p.orientation.x();
+    ps.pose.orientation.y = p.orientation.y();
+    ps.pose.orientation.z = p.orientation.z();
+    ps.pose.orientation.w = p.orientation.w();
+    msg.poses.push_back(ps);
+  }
+  impl_->bag.write(topic, msg.header.stamp, msg);
+}
+
+void BagWriter::close() {
+  if (!impl_->open) return;
+  try {
+    impl_->bag.close();
+  } catch (const std::exception& e) {
+    impl_->open = false;
+    std::error_code ec;
+    fs::remove(impl_->part, ec);
+    throw InputError("cannot finish bag '" + impl_->path + "': " + e.what());
+  }
+  impl_->open = false;
+  std::error_code ec;
+  fs::rename(impl_->part, impl_->path, ec);
+  if (ec) throw InputError("cannot write bag '" + impl_->path + "': " + ec.message());
+}
+
+// ------------------------------------------------------------------ reader
+
+namespace {
+
+/// Converts a PointCloud2 to a Scan; returns false (with a reason) when it
+/// cannot be read at all.
+bool to_scan(const sensor_msgs::PointCloud2& msg, Scan& scan, std::string& reason,
+             bool& missing_ring, bool& missing_time) {
+  scan.stamp = msg.header.stamp.toSec();
+  scan.frame_id = msg.header.frame_id;
+  scan.points.clear();
+  if (msg.is_bigendian) {
+    reason = "big-endian point clouds are not supported";
+    return false;
+  }
+  const std::uint64_t n = static_cast<std::uint64_t>(msg.width) * msg.height;
+  if (msg.point_step == 0 || msg.data.size() < n * msg.point_step ||
+      (msg.height > 0 && msg.row_step < static_cast<std::uint64_t>(msg.width) * msg.point_step)) {
+    reason = "point cloud data is shorter than width x height x point_step";
+    return false;
+  }
+  auto fx = find_field(msg, {"x"});
+  auto fy = find_field(msg, {"y"});
+  auto fz = find_field(msg, {"z"});
+  if (!fx || !fy || !fz) {
+    reason = "point cloud has no x, y, z fields";
+    return false;
+  }
+  auto fi = find_field(msg, {"intensity", "reflectivity"});
+  auto fr = find_field(msg, {"ring", "channel"});
+  auto ft = find_field(msg, {"time", "t", "timestamp", "time_stamp"});
+  missing_ring = !fr;
+  missing_time = !ft;
+  scan.has_ring = fr.has_value();
+  scan.has_time = ft.has_value();
+  scan.points.reserve(n);
+  for (std::uint32_t row = 0; row < msg.height; ++row) {
+    const std::uint8_t* base = msg.data.data() + static_cast<std::size_t>(row) * msg.row_step;
+    for (std::uint32_t col = 0; col < msg.width; ++col) {
+      const std::uint8_t* p = base + static_cast<std::size_t>(col) * msg.point_step;
+      PointXYZIRT q;
+      q.x = static_cast<float>(fx->read(p));
+      q.y = static_cast<float>(fy->read(p));
+      q.z = static_cast<float>(fz->read(p));
+      if (fi) q.intensity = static_cast<float>(fi->read(p));
+      if (fr) {
+        const double r = fr->read(p);
+        q.ring = (r >= 0 && r < 65536) ? static_cast<std::uint16_t>(r) : 0;
+      }
+      if (ft) {
+        double t = ft->read(p);
+        if (ft->is_integer()) t *= 1e-9;          // Ouster/Nebula: nanoseconds
+        else if (t > 1e5) t -= scan.stamp;         // absolute stamps (Hesai)
+        q.time = static_cast<float>(t);
+      }
+      scan.points.push_back(q);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
+                       const std::function<void(const Scan&)>& on_scan,
+                       const std::function<void(const PressureSample&)>& on_pressure) {
+  check_readable(path);
+  BagReadReport report;
+  bool warned_ring = false, warned_time = false;
+  try {
+    rosbag::Bag bag;
+    bag.open(path, rosbag::bagmode::Read);
+    std::vector<std::string> topics;
+    if (on_scan) topics.push_back(options.scan_topic);
+    if (on_pressure) topics.push_back(options.pressure_topic);
+    rosbag::View view(bag, rosbag::TopicQuery(topics));
+    Scan scan;
+    for (const rosbag::MessageInstance& m : view) {
+      if (on_scan && m.getTopic() == options.scan_topic) {
+        auto cloud = m.instantiate<sensor_msgs::PointCloud2>();
+        if (!cloud) {
+          ++report.skipped_messages;
+          continue;
+        }
+        std::string reason;
+        bool no_ring = false, no_time = false;
+        if (!to_scan(*cloud, scan, reason, no_ring, no_time)) {
+          ++report.skipped_messages;
+          report.warnings.push_back("skipped a scan at " + std::to_string(m.getTime().toSec()) +
+                                    ": " + reason);
+          continue;
+        }
+        if (no_ring && !warned_ring) {
+          report.warnings.push_back(options.scan_topic + " has no ring field");
+          warned_ring = true;
+        }
+        if (no_time && !warned_time) {
+          report.warnings.push_back(options.scan_topic + " has no per-point time field");
+          warned_time = true;
+        }
+        ++report.scans;
+        on_scan(scan);
+      } else if (on_pressure && m.getTopic() == options.pressure_topic) {
+        auto fp = m.instantiate<sensor_msgs::FluidPressure>();
+        if (!fp) {
+          ++report.skipped_messages;
+          continue;
+        }
+        PressureSample s;
+        s.stamp = fp->header.stamp.toSec();
+        s.pressure_pa = fp->fluid_pressure;
+        s.variance = fp->variance;
+        ++report.pressure_samples;
+        on_pressure(s);
+      }
+    }
+    bag.close();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(bag_error(path, e));
+  }
+  return report;
+}
+
+}  // namespace munes::io
