@@ -15,4 +15,26 @@ struct BagInfoOptions {
 };
 int run_bag_info(const BagInfoOptions& o);
 
+struct SimulateOptions {
+  std::string scenario = "tour";
+  std::string building = "building1";
+  unsigned long long seed = 0;
+  double duration = 0;
+  std::string out;
+  bool clean = false;              ///< barometer without systematic effects
+  double azimuth_step_deg = 0.2;
+  double lidar_rate_hz = 10;
+  double baro_rate_hz = 50;
+  double baro_noise_pa = 2.5;
+  double range_noise_m = 0.03;
+  std::vector<double> mount{0, 0, 0.75, 0, 0, 0};  ///< x y z [m] roll pitch yaw [deg]
+  bool quiet = false;
+};
+int run_simulate(const SimulateOptions& o);
+
+struct DemoOptions {
+  std::string out = "build/demo";
+};
+int run_demo(const DemoOptions& o);
+
 }  // namespace munes::cli

@@ -41,6 +41,37 @@ int main(int argc, char** argv) {
   info->add_flag("--json", bag_info.json, "print JSON");
   info->callback([&] { code = run_bag_info(bag_info); });
 
+  // munes simulate
+  SimulateOptions sim;
+  auto* simulate = app.add_subcommand("simulate", "simulate a recording (ROS1 bag) with ground truth");
+  simulate->add_option("--scenario", sim.scenario, "stairs | elevator | same-floor | tour")
+      ->capture_default_str();
+  simulate->add_option("--building", sim.building, "preset (building1, tower5, campus) or YAML spec")
+      ->capture_default_str();
+  simulate->add_option("--seed", sim.seed, "random seed")->capture_default_str();
+  simulate->add_option("--duration", sim.duration, "stretch or cut the run to this length [s]");
+  simulate->add_option("--out", sim.out, "output folder")->required();
+  simulate->add_flag("--clean", sim.clean, "barometer without drift, zone offsets or transients");
+  simulate->add_option("--azimuth-step", sim.azimuth_step_deg, "LiDAR azimuth step [deg]")
+      ->capture_default_str();
+  simulate->add_option("--lidar-rate", sim.lidar_rate_hz, "LiDAR rotation rate [Hz]")->capture_default_str();
+  simulate->add_option("--range-noise", sim.range_noise_m, "LiDAR range noise sigma [m]")
+      ->capture_default_str();
+  simulate->add_option("--baro-rate", sim.baro_rate_hz, "barometer rate [Hz]")->capture_default_str();
+  simulate->add_option("--baro-noise", sim.baro_noise_pa, "barometer white noise sigma [Pa]")
+      ->capture_default_str();
+  simulate->add_option("--mount", sim.mount, "LiDAR on the robot: x y z [m] roll pitch yaw [deg]")
+      ->expected(6)
+      ->delimiter(',');
+  simulate->add_flag("-q,--quiet", sim.quiet, "print nothing");
+  simulate->callback([&] { code = run_simulate(sim); });
+
+  // munes demo
+  DemoOptions demo;
+  auto* demo_cmd = app.add_subcommand("demo", "simulate building1's tour and summarise it");
+  demo_cmd->add_option("--out", demo.out, "output folder")->capture_default_str();
+  demo_cmd->callback([&] { code = run_demo(demo); });
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

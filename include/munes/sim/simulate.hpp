@@ -1,0 +1,57 @@
+#pragma once
+// A whole simulated recording: motion, LiDAR scans and pressure samples in
+// time order, and the exact ground truth. ROS-free: the caller decides where
+// messages go (the CLI writes a ROS1 bag).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "munes/sim/barometer.hpp"
+#include "munes/sim/lidar.hpp"
+#include "munes/sim/scenario.hpp"
+
+namespace munes::sim {
+
+struct SimulationConfig {
+  std::string scenario = "tour";
+  std::uint64_t seed = 0;
+  double duration = 0;  ///< 0 = the scenario's own length
+  Vlp16Config lidar;
+  BarometerConfig barometer;
+  MotionConfig motion;
+  /// Pose of the LiDAR (and barometer) on the robot base.
+  Eigen::Isometry3d mount = Eigen::Translation3d(0, 0, 0.75) * Eigen::Isometry3d::Identity();
+  double epoch = 1700000000.0;  ///< added to all stamps, as in a real bag [s]
+  double ground_truth_rate_hz = 200;
+};
+
+struct SimulationSink {
+  std::function<void(const Scan&)> on_scan;
+  std::function<void(const PressureSample&)> on_pressure;
+  /// Called after every scan with (scans done, scans in all).
+  std::function<void(std::size_t, std::size_t)> on_progress;
+};
+
+struct SimulationResult {
+  Motion motion;
+  std::vector<StampedPose> ground_truth;  ///< LiDAR poses, absolute stamps
+  std::size_t scans = 0;
+  std::size_t points = 0;
+  std::size_t beams = 0;
+  std::size_t pressure_samples = 0;
+  double epoch = 0;
+  std::vector<int> floors_visited;  ///< in order of visits
+};
+
+/// Pose of the sensor in the building frame at relative time t.
+Eigen::Isometry3d sensor_pose(const Motion& motion, const Eigen::Isometry3d& mount, double t);
+
+SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& config,
+                          const SimulationSink& sink);
+
+/// segments.json: floor plateaus with their true altitude, stairs and
+/// elevator transitions with from and to floor; absolute stamps.
+std::string segments_json(const BuildingSpec& spec, const SimulationConfig& config,
+                          const SimulationResult& result);
+
+}  // namespace munes::sim

@@ -1,0 +1,139 @@
+#include <chrono>
+#include <cstdio>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "commands.hpp"
+#include "munes/core/error.hpp"
+#include "munes/io/bag.hpp"
+#include "munes/io/text_file.hpp"
+#include "munes/sim/simulate.hpp"
+
+namespace munes::cli {
+
+namespace {
+
+std::string tum_text(const std::vector<StampedPose>& poses) {
+  std::ostringstream out;
+  out << "# timestamp tx ty tz qx qy qz qw (LiDAR in the building frame)\n";
+  out << std::fixed;
+  for (const StampedPose& p : poses) {
+    out << std::setprecision(6) << p.stamp << ' ' << std::setprecision(6) << p.position.x() << ' '
+        << p.position.y() << ' ' << p.position.z() << ' ' << std::setprecision(9)
+        << p.orientation.x() << ' ' << p.orientation.y() << ' ' << p.orientation.z() << ' '
+        << p.orientation.w() << '\n';
+  }
+  return out.str();
+}
+
+sim::SimulationConfig to_config(const SimulateOptions& o) {
+  sim::SimulationConfig c;
+  c.scenario = o.scenario;
+  c.seed = o.seed;
+  if (!(o.duration >= 0)) throw InputError("--duration must be zero or positive");
+  c.duration = o.duration;
+  if (!(o.azimuth_step_deg >= 0.1 && o.azimuth_step_deg <= 10))
+    throw InputError("--azimuth-step must be between 0.1 and 10 degrees");
+  if (!(o.lidar_rate_hz >= 5 && o.lidar_rate_hz <= 20))
+    throw InputError("--lidar-rate must be between 5 and 20 Hz (the VLP-16's range)");
+  if (!(o.baro_rate_hz > 0 && o.baro_rate_hz <= 200)) throw InputError("--baro-rate must be in (0, 200] Hz");
+  if (!(o.baro_noise_pa >= 0)) throw InputError("--baro-noise must not be negative");
+  if (!(o.range_noise_m >= 0)) throw InputError("--range-noise must not be negative");
+  c.lidar.azimuth_step_deg = o.azimuth_step_deg;
+  c.lidar.rate_hz = o.lidar_rate_hz;
+  c.lidar.range_noise_sigma = o.range_noise_m;
+  c.barometer.rate_hz = o.baro_rate_hz;
+  c.barometer.white_sigma_pa = o.baro_noise_pa;
+  c.barometer.clean = o.clean;
+  if (o.mount.size() != 6) throw InputError("--mount needs six numbers: x y z roll pitch yaw");
+  const double d2r = M_PI / 180;
+  c.mount = Eigen::Translation3d(o.mount[0], o.mount[1], o.mount[2]) *
+            Eigen::AngleAxisd(o.mount[5] * d2r, Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(o.mount[4] * d2r, Eigen::Vector3d::UnitY()) *
+            Eigen::AngleAxisd(o.mount[3] * d2r, Eigen::Vector3d::UnitX());
+  return c;
+}
+
+struct Summary {
+  double duration = 0;
+  std::size_t scans = 0, points = 0, pressure = 0;
+  std::vector<int> floors;
+  std::map<std::string, int> transitions;
+  double seconds = 0;
+};
+
+Summary simulate_to_folder(const SimulateOptions& o) {
+  const sim::BuildingSpec spec = sim::building_from_name_or_file(o.building);
+  const sim::SimulationConfig cfg = to_config(o);
+  if (o.out.empty()) throw InputError("--out is required");
+  io::ensure_writable_folder(o.out);
+  const auto t_start = std::chrono::steady_clock::now();
+  io::BagWriter bag(o.out + "/run.bag");
+  sim::SimulationSink sink;
+  sink.on_scan = [&](const Scan& s) { bag.write_scan("/velodyne_points", s); };
+  sink.on_pressure = [&](const PressureSample& p) { bag.write_pressure("/pressure", p); };
+  if (!o.quiet)
+    sink.on_progress = [](std::size_t done, std::size_t all) {
+      if (done % 50 == 0 || done == all)
+        std::fprintf(stderr, "\rsimulating: scan %zu / %zu", done, all);
+      if (done == all) std::fprintf(stderr, "\n");
+    };
+  const sim::SimulationResult r = sim::simulate(spec, cfg, sink);
+  bag.close();
+  io::write_text_atomic(o.out + "/groundtruth.tum", tum_text(r.ground_truth));
+  io::write_text_atomic(o.out + "/segments.json", sim::segments_json(spec, cfg, r));
+  io::write_text_atomic(o.out + "/building.yaml", sim::building_to_yaml(spec));
+  Summary s;
+  s.duration = r.motion.duration;
+  s.scans = r.scans;
+  s.points = r.points;
+  s.pressure = r.pressure_samples;
+  s.floors = r.floors_visited;
+  for (const auto& seg : r.motion.segments)
+    if (seg.kind != "floor") s.transitions[seg.kind]++;
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return s;
+}
+
+void print_summary(const SimulateOptions& o, const Summary& s) {
+  std::printf("building:         %s\n", o.building.c_str());
+  std::printf("scenario:         %s (seed %llu)\n", o.scenario.c_str(), o.seed);
+  std::printf("duration:         %.1f s\n", s.duration);
+  std::printf("scans:            %zu (%.0f points a scan)\n", s.scans,
+              s.scans ? static_cast<double>(s.points) / s.scans : 0.0);
+  std::printf("pressure samples: %zu\n", s.pressure);
+  std::string floors;
+  for (int f : s.floors) floors += (floors.empty() ? "" : " -> ") + std::to_string(f);
+  std::printf("floors visited:   %s\n", floors.c_str());
+  std::printf("transitions:      %d by stairs, %d by elevator\n",
+              s.transitions.count("stairs") ? s.transitions.at("stairs") : 0,
+              s.transitions.count("elevator") ? s.transitions.at("elevator") : 0);
+  std::printf("output:           %s/{run.bag, groundtruth.tum, segments.json, building.yaml}\n",
+              o.out.c_str());
+  std::printf("simulated in:     %.1f s\n", s.seconds);
+}
+
+}  // namespace
+
+int run_simulate(const SimulateOptions& o) {
+  const Summary s = simulate_to_folder(o);
+  if (!o.quiet) print_summary(o, s);
+  return kOk;
+}
+
+int run_demo(const DemoOptions& d) {
+  SimulateOptions o;
+  o.scenario = "tour";
+  o.building = "building1";
+  o.seed = 1;
+  o.out = d.out;
+  std::printf("munes demo: simulating the paper's building 1 (two floors 3.64 m apart), a tour by\n"
+              "stairs and elevator with a VLP-16 and a barometer, written as a ROS1 bag.\n\n");
+  const Summary s = simulate_to_folder(o);
+  print_summary(o, s);
+  std::printf("\nInspect it with: build/bin/munes bag info %s/run.bag\n", d.out.c_str());
+  return kOk;
+}
+
+}  // namespace munes::cli
