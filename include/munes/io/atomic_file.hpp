@@ -1,0 +1,15 @@
+#pragma once
+// Writing a file so that a failed run never leaves one that looks whole.
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace munes::io {
+
+/// Writes `path` through a temporary `<path>.part` in the same folder: `fill`
+/// writes the content, and the temporary is renamed to `path` only when every
+/// write succeeded. Throws InputError naming the path when it cannot write;
+/// exceptions from `fill` remove the temporary and propagate.
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& fill);
+
+}  // namespace munes::io
