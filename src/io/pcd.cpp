@@ -5,17 +5,16 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "input_file.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/atomic_file.hpp"
 #include "munes/io/lzf.hpp"
 #include "pcd_field_type.hpp"
 
 namespace munes::io {
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -266,11 +265,7 @@ void write_ascii_value(std::ostream& out, const PcdField& f, const std::uint8_t*
 
 PcdCloud read_pcd(const std::string& path) {
   const std::string what = "PCD '" + path + "'";
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(what + " does not exist");
-  if (fs::is_directory(path, ec)) throw InputError(what + " is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(what + " cannot be opened");
+  std::ifstream in = detail::open_input(path, what);
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string bytes = buffer.str();
