@@ -15,4 +15,16 @@ struct BagInfoOptions {
 };
 int run_bag_info(const BagInfoOptions& o);
 
+/// `munes eval traj`: ATE and KITTI-style RPE of an estimate against ground
+/// truth, both TUM files.
+struct EvalTrajOptions {
+  std::string ground_truth;
+  std::string estimate;
+  std::vector<double> segment_lengths_m{10.0};
+  double max_gap_s = 0.5;
+  bool align_scale = false;
+  bool json = false;
+};
+int run_eval_traj(const EvalTrajOptions& o);
+
 }  // namespace munes::cli

@@ -41,6 +41,23 @@ int main(int argc, char** argv) {
   info->add_flag("--json", bag_info.json, "print JSON");
   info->callback([&] { code = run_bag_info(bag_info); });
 
+  // munes eval <what>: a parent so that other evaluations join as siblings.
+  auto* eval = app.add_subcommand("eval", "evaluate results against ground truth");
+  eval->require_subcommand(1);
+  EvalTrajOptions eval_traj;
+  auto* traj = eval->add_subcommand("traj", "ATE and KITTI-style RPE of a TUM trajectory");
+  traj->add_option("--gt", eval_traj.ground_truth, "ground-truth trajectory (TUM)")->required();
+  traj->add_option("--est", eval_traj.estimate, "estimated trajectory (TUM)")->required();
+  traj->add_option("--segment", eval_traj.segment_lengths_m,
+                   "RPE segment length along the path [m]; repeat for several")
+      ->capture_default_str();
+  traj->add_option("--max-gap", eval_traj.max_gap_s,
+                   "longest ground-truth interval to interpolate across [s]")
+      ->capture_default_str();
+  traj->add_flag("--align-scale", eval_traj.align_scale, "align with scale too (Sim(3))");
+  traj->add_flag("--json", eval_traj.json, "print JSON");
+  traj->callback([&] { code = run_eval_traj(eval_traj); });
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
