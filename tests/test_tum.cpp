@@ -85,3 +85,10 @@ TEST(Tum, MissingFileIsAnInputErrorAndEmptyFileIsEmpty) {
   EXPECT_TRUE(io::read_tum(path).empty());
   fs::remove(path);
 }
+
+TEST(Tum, UnwritablePathIsAnInputErrorAndLeavesNothing) {
+  const std::string path = temp_path("no_such_dir") + "/out.tum";
+  EXPECT_THROW(io::write_tum(path, {StampedPose{}}), InputError);
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(path + ".part"));
+}

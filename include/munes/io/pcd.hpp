@@ -42,7 +42,8 @@ class PcdCloud {
   /// Index of the field called `name`, if any.
   std::optional<std::size_t> find(std::string_view name) const;
 
-  /// Element `element` of field `field` of point `point`, converted to double.
+  /// Element `element` of field `field` of point `point` (point < size(), not
+  /// checked), converted to double.
   double get(std::size_t point, std::size_t field, int element = 0) const;
   /// Stores `value` converted to the field's type (integers are rounded).
   void set(std::size_t point, std::size_t field, double value, int element = 0);
