@@ -1,30 +1,21 @@
 #include <chrono>
 #include <cstdio>
-#include <iomanip>
 #include <map>
-#include <sstream>
 
 #include "commands.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/bag.hpp"
-#include "munes/io/text_file.hpp"
+#include "munes/io/atomic_file.hpp"
+#include "munes/io/output_folder.hpp"
+#include "munes/io/tum.hpp"
 #include "munes/sim/simulate.hpp"
 
 namespace munes::cli {
 
 namespace {
 
-std::string tum_text(const std::vector<StampedPose>& poses) {
-  std::ostringstream out;
-  out << "# timestamp tx ty tz qx qy qz qw (LiDAR in the building frame)\n";
-  out << std::fixed;
-  for (const StampedPose& p : poses) {
-    out << std::setprecision(6) << p.stamp << ' ' << std::setprecision(6) << p.position.x() << ' '
-        << p.position.y() << ' ' << p.position.z() << ' ' << std::setprecision(9)
-        << p.orientation.x() << ' ' << p.orientation.y() << ' ' << p.orientation.z() << ' '
-        << p.orientation.w() << '\n';
-  }
-  return out.str();
+void write_text(const std::string& path, const std::string& text) {
+  io::write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 
 sim::SimulationConfig to_config(const SimulateOptions& o) {
@@ -81,9 +72,9 @@ Summary simulate_to_folder(const SimulateOptions& o) {
     };
   const sim::SimulationResult r = sim::simulate(spec, cfg, sink);
   bag.close();
-  io::write_text_atomic(o.out + "/groundtruth.tum", tum_text(r.ground_truth));
-  io::write_text_atomic(o.out + "/segments.json", sim::segments_json(spec, cfg, r));
-  io::write_text_atomic(o.out + "/building.yaml", sim::building_to_yaml(spec));
+  io::write_tum(o.out + "/groundtruth.tum", r.ground_truth);
+  write_text(o.out + "/segments.json", sim::segments_json(spec, cfg, r));
+  write_text(o.out + "/building.yaml", sim::building_to_yaml(spec));
   Summary s;
   s.duration = r.motion.duration;
   s.scans = r.scans;

@@ -1,4 +1,4 @@
-#include "munes/io/text_file.hpp"
+#include "munes/io/output_folder.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -7,27 +7,6 @@
 
 namespace munes::io {
 namespace fs = std::filesystem;
-
-void write_text_atomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write '" + path + "'");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError("cannot write '" + path + "' (disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError("cannot write '" + path + "': " + ec.message());
-  }
-}
 
 void ensure_writable_folder(const std::string& path) {
   std::error_code ec;
