@@ -18,7 +18,6 @@ footprint: [0, 0, 40, 16]
 wall_thickness: 0.2
 spaces:
   - {name: corridor, kind: corridor, rect: [0.2, 6.0, 39.8, 10.0]}
-  - {name: lift-lobby, kind: corridor, rect: [10.6, 0.2, 14.0, 3.8]}
   - {name: R01, kind: room, rect: [4.2, 0.2, 10.6, 6.0], doors: [{side: north, at: 2.5}]}
   - {name: R02, kind: room, rect: [14.0, 0.2, 24.0, 6.0], doors: [{side: north, at: 1.5}, {side: north, at: 8.0}]}
   - {name: R03, kind: room, rect: [24.0, 0.2, 32.0, 6.0], doors: [{side: north, at: 4.0}]}
@@ -60,7 +59,6 @@ footprint: [0, 0, 30, 18]
 wall_thickness: 0.2
 spaces:
   - {name: corridor, kind: corridor, rect: [0.2, 7.0, 29.8, 11.0]}
-  - {name: lift-lobby, kind: corridor, rect: [0.2, 0.2, 7.0, 4.8]}
   - {name: R01, kind: room, rect: [7.0, 0.2, 16.0, 7.0], doors: [{side: north, at: 2.0}]}
   - {name: R02, kind: room, rect: [16.0, 0.2, 25.8, 7.0], doors: [{side: north, at: 6.0}]}
   - {name: R11, kind: room, rect: [0.2, 11.0, 10.0, 17.8], doors: [{side: south, at: 4.0}]}

@@ -27,6 +27,15 @@ class Planner {
     }
     if (spaces.empty()) throw InputError("building '" + spec_.name + "' has no spaces on floor " + std::to_string(floor));
     const FloorGrid& grid = mb.grid(floor);
+    // Without a point to start from, the goal must still be reachable from
+    // the building's circulation (a stair or elevator door on this floor).
+    std::optional<Eigen::Vector2d> anchor;
+    if (!from) {
+      for (const auto& s : geo_.stairwells)
+        if (std::count(s.floors.begin(), s.floors.end(), floor)) anchor = s.outside_door(0.9);
+      for (const auto& e : geo_.elevators)
+        if (!anchor && std::count(e.floors.begin(), e.floors.end(), floor)) anchor = e.outside_door(1.2);
+    }
     for (int attempt = 0; attempt < 400; ++attempt) {
       const SpaceSpec& s = *spaces[std::uniform_int_distribution<size_t>(0, spaces.size() - 1)(rng_)];
       const double m = 0.8;
@@ -35,6 +44,7 @@ class Planner {
                               std::uniform_real_distribution<double>(s.rect.y0 + m, s.rect.y1 - m)(rng_)};
       if (!grid.free(p)) continue;
       if (from && ((p - *from).norm() < min_distance || !grid.plan(*from, p))) continue;
+      if (anchor && !grid.plan(*anchor, p)) continue;
       return p;
     }
     throw InputError("building '" + spec_.name + "': no reachable free space found on floor " +
