@@ -80,7 +80,7 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, GroundTruth,
                            return n;
                          });
 
-TEST(GroundTruth, TourVisitsEveryFloorTwice) {
+TEST(GroundTruth, TourVisitsEveryFloorAndUsesStairsAndElevators) {
   for (const char* name : {"building1", "tower5"}) {
     const BuildingSpec spec = building_preset(name);
     const Motion m = plan_scenario(spec, build_geometry(spec), "tour", 3);
@@ -93,7 +93,8 @@ TEST(GroundTruth, TourVisitsEveryFloorTwice) {
     }
     EXPECT_TRUE(stairs && elevator) << name;
     for (int f = spec.lowest_floor; f <= spec.highest_floor(); ++f) {
-      EXPECT_GE(visits[f], f == spec.highest_floor() && spec.floor_count > 2 ? 1 : 2) << name << " floor " << f;
+      // The top floor is passed once (with a revisit of a place within it).
+      EXPECT_GE(visits[f], f == spec.highest_floor() ? 1 : 2) << name << " floor " << f;
     }
   }
 }

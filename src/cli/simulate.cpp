@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -64,7 +66,7 @@ Summary simulate_to_folder(const SimulateOptions& o) {
   sim::SimulationSink sink;
   sink.on_scan = [&](const Scan& s) { bag.write_scan("/velodyne_points", s); };
   sink.on_pressure = [&](const PressureSample& p) { bag.write_pressure("/pressure", p); };
-  if (!o.quiet)
+  if (!o.quiet && isatty(2))
     sink.on_progress = [](std::size_t done, std::size_t all) {
       if (done % 50 == 0 || done == all)
         std::fprintf(stderr, "\rsimulating: scan %zu / %zu", done, all);

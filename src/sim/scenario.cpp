@@ -19,7 +19,7 @@ class Planner {
   /// A random free point in a random space of the floor (reachable from
   /// `from` when given).
   Eigen::Vector2d random_goal(MotionBuilder& mb, int floor, const Eigen::Vector2d* from = nullptr,
-                              double min_distance = 4.0) {
+                              double min_distance = 4.0, double max_distance = 1e9) {
     std::vector<const SpaceSpec*> spaces;
     for (const SpaceSpec& s : spec_.spaces) {
       const auto fl = spec_.expand(s.floors);
@@ -43,7 +43,11 @@ class Planner {
       const Eigen::Vector2d p{std::uniform_real_distribution<double>(s.rect.x0 + m, s.rect.x1 - m)(rng_),
                               std::uniform_real_distribution<double>(s.rect.y0 + m, s.rect.y1 - m)(rng_)};
       if (!grid.free(p)) continue;
-      if (from && ((p - *from).norm() < min_distance || !grid.plan(*from, p))) continue;
+      // Prefer goals within max_distance; relax after many tries.
+      const double reach = attempt < 200 ? max_distance : 1e9;
+      if (from && ((p - *from).norm() < min_distance || (p - *from).norm() > reach ||
+                   !grid.plan(*from, p)))
+        continue;
       if (anchor && !grid.plan(*anchor, p)) continue;
       return p;
     }
@@ -51,10 +55,10 @@ class Planner {
                      std::to_string(floor));
   }
 
-  void walk_goals(MotionBuilder& mb, int count) {
+  void walk_goals(MotionBuilder& mb, int count, double max_distance = 1e9) {
     for (int k = 0; k < count; ++k) {
       const Eigen::Vector2d here = mb.position();
-      const Eigen::Vector2d g = random_goal(mb, mb.floor(), &here);
+      const Eigen::Vector2d g = random_goal(mb, mb.floor(), &here, 4.0, max_distance);
       if (!mb.walk_to(g)) throw InputError("scenario: cannot walk to a goal on floor " + std::to_string(mb.floor()));
       if (uniform() < 0.3) mb.pause(0.5 + 1.5 * uniform());
     }
@@ -157,21 +161,19 @@ Motion plan_scenario(const BuildingSpec& spec, const BuildingGeometry& geo, cons
     std::vector<int> order;
     for (int f = spec.lowest_floor; f <= spec.highest_floor(); ++f) order.push_back(f);
     for (int f = spec.highest_floor() - 1; f >= spec.lowest_floor; --f) order.push_back(f);
-    if (spec.floor_count <= 2)  // a second round so every floor is revisited
-      for (int f : std::vector<int>(order.begin() + 1, order.end())) order.push_back(f);
-    P.walk_goals(mb, 2);
+    constexpr double kNear = 15.0;  // keeps the tour a few minutes long
+    P.walk_goals(mb, 1, kNear);
     int hop = 0;
     for (size_t k = 1; k < order.size(); ++k) {
       P.hop(mb, order[k], hop++ % 2 == 0);
       const bool top = order[k] == spec.highest_floor();
-      if (top) {  // one visit only: revisit a place within it
+      if (top) {  // visited once on the way: revisit a place within it
         const Eigen::Vector2d here = mb.position();
-        const Eigen::Vector2d g = P.random_goal(mb, mb.floor(), &here);
+        const Eigen::Vector2d g = P.random_goal(mb, mb.floor(), &here, 4.0, kNear);
         mb.walk_to(g);
-        P.walk_goals(mb, 1);
         mb.walk_to(here);
       } else {
-        P.walk_goals(mb, 1 + P.between(0, 1));
+        P.walk_goals(mb, 1, kNear);
       }
     }
   }
