@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include "munes/baro/elevator_ride.hpp"
+#include "munes/io/pcd.hpp"
+#include "munes/sim/simulate.hpp"
+
+using namespace munes;
+
+TEST(ElevatorRide, RealSmallRoomIsNotAnElevator) {
+  // A real VLP-16 scan of a small room (median range 1.7 m).
+  const Scan room = io::read_pcd_scan(std::string(MUNES_REAL_DATA_DIR) + "/lidar/vlp16-room.pcd");
+  const double msd = baro::mean_squared_distance(room);
+  EXPECT_GT(msd, baro::ElevatorRideConfig{}.enter_threshold_m2) << "msd " << msd;
+  RecordProperty("room_msd_m2", std::to_string(msd));
+  // Even if the robot stood there for a minute, no ride is detected.
+  baro::ElevatorRideDetector det;
+  for (int k = 0; k < 600; ++k) det.add(0.1 * k, msd);
+  det.finish();
+  EXPECT_TRUE(det.intervals().empty());
+}
+
+TEST(ElevatorRide, HysteresisAndMinimumDuration) {
+  baro::ElevatorRideDetector det;
+  double t = 0;
+  auto feed = [&](double seconds, double msd) {
+    for (double end = t + seconds; t < end - 1e-9; t += 0.1) det.add(t, msd);
+  };
+  feed(10, 20.0);  // corridor
+  feed(2, 1.0);    // a doorway-sized enclosure, too short
+  feed(5, 20.0);
+  feed(12, 1.1);   // the ride
+  feed(0.2, 9.0);  // one flicker above the exit threshold: still inside
+  feed(6, 1.2);
+  feed(10, 25.0);  // doors open, walk out
+  det.finish();
+  ASSERT_EQ(det.intervals().size(), 1u);
+  EXPECT_NEAR(det.intervals()[0].t_start, 17.0, 0.11);
+  EXPECT_NEAR(det.intervals()[0].t_end, 35.2, 0.11);
+  EXPECT_NEAR(det.intervals()[0].mean_squared_distance, 1.14, 0.05);
+}
+
+TEST(ElevatorRide, SimulatedRideIsFoundAndCoversTheCarMotion) {
+  const sim::BuildingSpec spec = sim::building_preset("building1");
+  sim::SimulationConfig cfg;
+  cfg.scenario = "elevator";
+  cfg.seed = 2;
+  cfg.lidar.azimuth_step_deg = 1.0;  // coarser: the mean is what matters
+  baro::ElevatorRideDetector det;
+  sim::SimulationSink sink;
+  sink.on_scan = [&](const Scan& s) { det.add(s); };
+  const sim::SimulationResult r = sim::simulate(spec, cfg, sink);
+  det.finish();
+  ASSERT_EQ(det.intervals().size(), 1u);
+  const auto& ride = det.intervals()[0];
+  // The car moves only while the detector says "inside".
+  const auto& tl = r.motion.elevators.at(0);
+  const double fz1 = spec.floor_z(1), fz2 = spec.floor_z(2);
+  bool moving_seen = false;
+  for (double t = 0; t < r.motion.duration; t += 0.05) {
+    const double z = tl.car_z(t);
+    const bool moving = z > fz1 + 0.01 && z < fz2 - 0.01;
+    const double stamp = r.epoch + t;
+    if (moving) {
+      moving_seen = true;
+      EXPECT_GE(stamp, ride.t_start);
+      EXPECT_LE(stamp, ride.t_end);
+    }
+  }
+  EXPECT_TRUE(moving_seen);
+  EXPECT_LT(ride.mean_squared_distance, 2.0);
+  RecordProperty("ride_msd_m2", std::to_string(ride.mean_squared_distance));
+}
