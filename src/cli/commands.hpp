@@ -28,6 +28,7 @@ struct SimulateOptions {
   double baro_noise_pa = 2.5;
   double range_noise_m = 0.03;
   std::vector<double> mount{0, 0, 0.75, 0, 0, 0};  ///< x y z [m] roll pitch yaw [deg]
+  std::string map_out;  ///< also write a map folder built at the true poses
   bool quiet = false;
 };
 int run_simulate(const SimulateOptions& o);

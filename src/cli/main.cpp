@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
   simulate->add_option("--mount", sim.mount, "LiDAR on the robot: x y z [m] roll pitch yaw [deg]")
       ->expected(6)
       ->delimiter(',');
+  simulate->add_option("--map-out", sim.map_out,
+                       "also write a map folder (map.pcd, ground.pcd, ...) built at the true poses");
   simulate->add_flag("-q,--quiet", sim.quiet, "print nothing");
   simulate->callback([&] { code = run_simulate(sim); });
 

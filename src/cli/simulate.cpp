@@ -3,14 +3,17 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "commands.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/bag.hpp"
+#include "munes/io/map_folder.hpp"
 #include "munes/io/atomic_file.hpp"
 #include "munes/io/output_folder.hpp"
 #include "munes/io/tum.hpp"
 #include "munes/sim/simulate.hpp"
+#include "munes/sim/true_map.hpp"
 
 namespace munes::cli {
 
@@ -62,9 +65,18 @@ Summary simulate_to_folder(const SimulateOptions& o) {
   if (o.out.empty()) throw InputError("--out is required");
   io::ensure_writable_folder(o.out);
   const auto t_start = std::chrono::steady_clock::now();
+  if (!o.map_out.empty()) io::ensure_writable_folder(o.map_out);
   io::BagWriter bag(o.out + "/run.bag");
   sim::SimulationSink sink;
-  sink.on_scan = [&](const Scan& s) { bag.write_scan("/velodyne_points", s); };
+  const sim::Motion* motion = nullptr;
+  std::optional<sim::TrueMapBuilder> map;
+  if (!o.map_out.empty()) map.emplace(spec, cfg);
+  sink.on_motion = [&](const sim::Motion& m) { motion = &m; };
+  sink.on_scan = [&](const Scan& s) {
+    bag.write_scan("/velodyne_points", s);
+    if (map)
+      map->add(s, [&](double t) { return sim::sensor_pose(*motion, cfg.mount, t - cfg.epoch); });
+  };
   sink.on_pressure = [&](const PressureSample& p) { bag.write_pressure("/pressure", p); };
   if (!o.quiet && isatty(2))
     sink.on_progress = [](std::size_t done, std::size_t all) {
@@ -77,6 +89,7 @@ Summary simulate_to_folder(const SimulateOptions& o) {
   io::write_tum(o.out + "/groundtruth.tum", r.ground_truth);
   write_text(o.out + "/segments.json", sim::segments_json(spec, cfg, r));
   write_text(o.out + "/building.yaml", sim::building_to_yaml(spec));
+  if (map) io::write_map_folder(o.map_out, map->finish(r));
   Summary s;
   s.duration = r.motion.duration;
   s.scans = r.scans;

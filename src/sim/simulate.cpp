@@ -30,6 +30,7 @@ SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& cfg,
   res.epoch = cfg.epoch;
   res.motion = plan_scenario(spec, geo, cfg.scenario, cfg.seed, cfg.duration, cfg.motion);
   const Motion& m = res.motion;
+  if (sink.on_motion) sink.on_motion(m);
 
   for (const MotionSegment& s : m.segments)
     if (s.kind == "floor" && (res.floors_visited.empty() || res.floors_visited.back() != s.floor))

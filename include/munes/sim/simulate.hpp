@@ -26,6 +26,8 @@ struct SimulationConfig {
 };
 
 struct SimulationSink {
+  /// Called once, after the route is planned and before the first scan.
+  std::function<void(const Motion&)> on_motion;
   std::function<void(const Scan&)> on_scan;
   std::function<void(const PressureSample&)> on_pressure;
   /// Called after every scan with (scans done, scans in all).
