@@ -5,8 +5,9 @@
 using namespace munes::baro;
 
 TEST(PressureAltitude, HandWorkedValues) {
-  // 44330 * (1 - (100000/101325)^(1/5.255)) = 110.88 m (worked by hand).
-  EXPECT_NEAR(altitude_from_pressure(100000.0, 101325.0), 110.88, 0.01);
+  // 44330 * (1 - (100000/101325)^(1/5.255)): ln(0.98692) = -0.013163, /5.255 = -0.0025049,
+  // exp = 0.997498, so 44330 * 0.0025018 = 110.90 m (worked by hand).
+  EXPECT_NEAR(altitude_from_pressure(100000.0, 101325.0), 110.90, 0.01);
   EXPECT_DOUBLE_EQ(altitude_from_pressure(101325.0, 101325.0), 0.0);
   // Near sea level 1 Pa is about 0.083 m.
   EXPECT_NEAR(altitude_from_pressure(101324.0, 101325.0), 0.0832, 0.0005);

@@ -41,6 +41,42 @@ int main(int argc, char** argv) {
   info->add_flag("--json", bag_info.json, "print JSON");
   info->callback([&] { code = run_bag_info(bag_info); });
 
+  // munes baro
+  BaroCommandOptions baro;
+  auto* baro_cmd =
+      app.add_subcommand("baro", "floors and stairs/elevator transitions from pressure");
+  auto* baro_csv = baro_cmd->add_option("--csv", baro.csv, "pressure log in CSV");
+  auto* baro_bag =
+      baro_cmd->add_option("--bag", baro.bag, "ROS1 bag with sensor_msgs/FluidPressure");
+  baro_csv->excludes(baro_bag);
+  baro_cmd->add_option("--pressure-topic", baro.pressure_topic, "bag topic")->capture_default_str();
+  baro_cmd->add_option("--time-column", baro.time_column, "CSV column: seconds or ISO-8601")
+      ->capture_default_str();
+  baro_cmd->add_option("--pressure-column", baro.pressure_column, "CSV pressure column")
+      ->capture_default_str();
+  baro_cmd->add_option("--pressure-unit", baro.pressure_unit, "Pa, hPa or kPa")
+      ->capture_default_str();
+  baro_cmd->add_option("--floors", baro.floors, "known floor table (floors.json)");
+  baro_cmd->add_option("--start-floor", baro.start_floor, "floor index at the start")
+      ->capture_default_str();
+  baro_cmd->add_option("--method", baro.method, "threshold | plateau")->capture_default_str();
+  baro_cmd->add_option("--window", baro.window, "N samples averaged for mu_P (Eq. 1)")
+      ->capture_default_str();
+  baro_cmd->add_option("--window-s", baro.window_s, "the mu_P window spans at most this [s]")
+      ->capture_default_str();
+  baro_cmd->add_flag("--json", baro.json, "write JSON");
+  baro_cmd->add_option("--out", baro.out, "JSON output file (default stdout)");
+  baro_cmd->callback([&] { code = run_baro(baro); });
+
+  // munes eval ... (one parent; each evaluation adds its own subcommand)
+  auto* eval = app.add_subcommand("eval", "evaluations of the paper's experiments and real data");
+  eval->require_subcommand(1);
+  EvalBaroRealOptions eval_baro_real;
+  auto* baro_real = eval->add_subcommand("baro-real", "floor labels on the real NYC phone trials");
+  baro_real->add_option("--data", eval_baro_real.data, "directory of the trial CSV files");
+  baro_real->add_flag("--json", eval_baro_real.json, "print JSON");
+  baro_real->callback([&] { code = run_eval_baro_real(eval_baro_real); });
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

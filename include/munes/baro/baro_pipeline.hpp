@@ -1,0 +1,32 @@
+#pragma once
+// Validation -> Eq. 1 altimeter -> floor tracker, in one call.
+#include <vector>
+
+#include "munes/baro/altimeter.hpp"
+#include "munes/baro/floor_tracker.hpp"
+#include "munes/baro/sample_validation.hpp"
+
+namespace munes::baro {
+
+struct BaroOptions {
+  SampleValidationParams validation;
+  AltimeterParams altimeter;
+  FloorTrackerParams tracker;
+  FloorMethod method = FloorMethod::kPlateau;
+  FloorTable known_floors;  ///< empty: floors are found as they come
+  int start_floor = 0;
+  std::vector<TimeInterval> elevator_rides;  ///< from the LiDAR detector; empty: barometer only
+};
+
+struct BaroResult {
+  SampleReport samples;
+  std::vector<AltitudeSample> altitudes;
+  FloorTrack track;
+};
+
+/// `report_in` carries the reader's counts (read, missing); the rest is added.
+/// Throws InputError when fewer than two samples are left to work with.
+BaroResult process_pressure(const std::vector<PressureSample>& samples, const BaroOptions& options,
+                            const SampleReport& report_in = {});
+
+}  // namespace munes::baro

@@ -1,0 +1,46 @@
+#pragma once
+// Pressure samples are checked before Eq. 1 sees them: a bad sample is
+// rejected and counted, never silently used.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "munes/core/types.hpp"
+
+namespace munes::baro {
+
+struct SampleValidationParams {
+  double min_pressure_pa = 30000.0;   ///< below: absurd (about 9 km above sea level)
+  double max_pressure_pa = 120000.0;  ///< above: absurd (deepest mines are below 110 kPa)
+  /// A sample is a spike when it departs from every neighbour by more than
+  /// spike_floor_pa + spike_rate_pa_per_s * dt: faster than any lift moves
+  /// (72 Pa/s is about 6 m/s). Catches stale first samples and 50 hPa jumps.
+  double spike_floor_pa = 30.0;
+  double spike_rate_pa_per_s = 72.0;
+};
+
+/// What happened to the samples of one recording.
+struct SampleReport {
+  std::uint64_t read = 0;  ///< samples offered, missing ones included
+  std::uint64_t accepted = 0;
+  std::uint64_t missing = 0;       ///< empty field or the -1 "missing" marker
+  std::uint64_t not_finite = 0;    ///< NaN or infinite
+  std::uint64_t non_positive = 0;  ///< zero or negative pressure
+  std::uint64_t out_of_range = 0;  ///< outside [min_pressure_pa, max_pressure_pa]
+  std::uint64_t spikes = 0;
+  std::uint64_t time_not_increasing = 0;  ///< stamp not after the previous accepted one
+  std::uint64_t rejected() const {
+    return missing + not_finite + non_positive + out_of_range + spikes + time_not_increasing;
+  }
+  /// One line such as "93 read, 92 accepted, 1 spike".
+  std::string summary() const;
+};
+
+/// Returns the samples that pass, in order; adds the counts to `report`
+/// (`read` and `missing` are left to the reader that knows about missing
+/// fields, every other count is added here).
+std::vector<PressureSample> validate_pressure(const std::vector<PressureSample>& samples,
+                                              const SampleValidationParams& params,
+                                              SampleReport& report);
+
+}  // namespace munes::baro

@@ -1,0 +1,42 @@
+#include "munes/baro/baro_json.hpp"
+
+namespace munes::baro {
+
+nlohmann::json floors_json(const std::vector<FloorEntry>& floors) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const FloorEntry& f : floors)
+    j.push_back({{"index", f.index}, {"altitude_m", f.altitude_m}});
+  return j;
+}
+
+nlohmann::json transitions_json(const std::vector<Transition>& transitions) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const Transition& t : transitions)
+    j.push_back({{"t_start", t.t_start},
+                 {"t_end", t.t_end},
+                 {"from_floor", t.from_floor},
+                 {"to_floor", t.to_floor},
+                 {"dz_m", t.dz_m},
+                 {"kind", to_string(t.kind)}});
+  return j;
+}
+
+nlohmann::json sample_report_json(const SampleReport& s) {
+  return {{"read", s.read},
+          {"accepted", s.accepted},
+          {"missing", s.missing},
+          {"not_finite", s.not_finite},
+          {"non_positive", s.non_positive},
+          {"out_of_range", s.out_of_range},
+          {"spikes", s.spikes},
+          {"time_not_increasing", s.time_not_increasing}};
+}
+
+nlohmann::json result_json(const BaroResult& r) {
+  return {{"floors", floors_json(r.track.floors)},
+          {"transitions", transitions_json(r.track.transitions)},
+          {"final_floor", r.track.final_floor},
+          {"samples", sample_report_json(r.samples)}};
+}
+
+}  // namespace munes::baro
