@@ -21,58 +21,72 @@ std::string SampleReport::summary() const {
 
 namespace {
 
-// Pressure and time are each plausible on their own.
-std::vector<PressureSample> plausible_values(const std::vector<PressureSample>& samples,
-                                             const SampleValidationParams& params,
-                                             SampleReport& report) {
-  std::vector<PressureSample> kept;
-  kept.reserve(samples.size());
-  for (const PressureSample& s : samples) {
-    if (!std::isfinite(s.pressure_pa) || !std::isfinite(s.stamp)) {
-      ++report.not_finite;
-    } else if (s.pressure_pa <= 0.0) {
-      ++report.non_positive;
-    } else if (s.pressure_pa < params.min_pressure_pa || s.pressure_pa > params.max_pressure_pa) {
-      ++report.out_of_range;
-    } else if (!kept.empty() && s.stamp <= kept.back().stamp) {
-      ++report.time_not_increasing;
-    } else {
-      kept.push_back(s);
-    }
-  }
-  return kept;
-}
-
 bool jumps(const PressureSample& a, const PressureSample& b, const SampleValidationParams& p) {
   const double allowed = p.spike_floor_pa + p.spike_rate_pa_per_s * std::abs(b.stamp - a.stamp);
   return std::abs(b.pressure_pa - a.pressure_pa) > allowed;
 }
+
+// Walks the samples whose pressure and time are each plausible on their own,
+// counting the others.
+class PlausibleSamples {
+ public:
+  PlausibleSamples(const std::vector<PressureSample>& samples, const SampleValidationParams& params,
+                   SampleReport& report)
+      : samples_(samples), params_(params), report_(report) {}
+
+  const PressureSample* next() {
+    while (i_ < samples_.size()) {
+      const PressureSample& s = samples_[i_++];
+      if (!std::isfinite(s.pressure_pa) || !std::isfinite(s.stamp)) {
+        ++report_.not_finite;
+      } else if (s.pressure_pa <= 0.0) {
+        ++report_.non_positive;
+      } else if (s.pressure_pa < params_.min_pressure_pa ||
+                 s.pressure_pa > params_.max_pressure_pa) {
+        ++report_.out_of_range;
+      } else if (last_ && s.stamp <= last_->stamp) {
+        ++report_.time_not_increasing;
+      } else {
+        last_ = &s;
+        return &s;
+      }
+    }
+    return nullptr;
+  }
+
+ private:
+  const std::vector<PressureSample>& samples_;
+  const SampleValidationParams& params_;
+  SampleReport& report_;
+  std::size_t i_ = 0;
+  const PressureSample* last_ = nullptr;
+};
 
 }  // namespace
 
 std::vector<PressureSample> validate_pressure(const std::vector<PressureSample>& samples,
                                               const SampleValidationParams& params,
                                               SampleReport& report) {
-  const std::vector<PressureSample> values = plausible_values(samples, params, report);
   std::vector<PressureSample> kept;
-  kept.reserve(values.size());
-  const std::size_t n = values.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    bool spike = false;
-    if (n >= 2) {
-      const bool has_prev = i > 0, has_next = i + 1 < n;
-      const bool off_prev = !has_prev || jumps(values[i - 1], values[i], params);
-      const bool off_next = !has_next || jumps(values[i], values[i + 1], params);
-      // With two neighbours, they must agree with each other: otherwise the
-      // odd one out may be a neighbour, or the signal really moved.
-      const bool neighbours_agree =
-          !(has_prev && has_next) || !jumps(values[i - 1], values[i + 1], params);
-      spike = off_prev && off_next && neighbours_agree;
-    }
-    if (spike)
+  kept.reserve(samples.size());
+  PlausibleSamples plausible(samples, params, report);
+  const PressureSample* prev = nullptr;
+  const PressureSample* cur = plausible.next();
+  const PressureSample* next = cur ? plausible.next() : nullptr;
+  const bool alone = cur && !next;  // a single sample has nothing to be a spike against
+  while (cur) {
+    const bool off_prev = !prev || jumps(*prev, *cur, params);
+    const bool off_next = !next || jumps(*cur, *next, params);
+    // With two neighbours, they must agree with each other: otherwise the odd
+    // one out may be a neighbour, or the signal really moved.
+    const bool neighbours_agree = !(prev && next) || !jumps(*prev, *next, params);
+    if (!alone && off_prev && off_next && neighbours_agree)
       ++report.spikes;
     else
-      kept.push_back(values[i]);
+      kept.push_back(*cur);
+    prev = cur;
+    cur = next;
+    next = cur ? plausible.next() : nullptr;
   }
   report.accepted += kept.size();
   return kept;

@@ -12,9 +12,11 @@ const char* to_string(TransitionKind kind) {
 double cruise_speed(const std::vector<AltitudeSample>& vertical_speed, double t_start, double t_end,
                     const KindParams& params) {
   std::vector<double> moving;
-  for (const AltitudeSample& v : vertical_speed)
-    if (v.stamp >= t_start && v.stamp <= t_end && std::abs(v.altitude_m) > params.moving_speed_mps)
-      moving.push_back(std::abs(v.altitude_m));
+  auto v = std::lower_bound(vertical_speed.begin(), vertical_speed.end(), t_start,
+                            [](const AltitudeSample& s, double t) { return s.stamp < t; });
+  for (; v != vertical_speed.end() && v->stamp <= t_end; ++v)
+    if (std::abs(v->altitude_m) > params.moving_speed_mps)
+      moving.push_back(std::abs(v->altitude_m));
   if (moving.empty()) return 0.0;
   const auto k = static_cast<std::size_t>(params.cruise_quantile * (moving.size() - 1) + 0.5);
   std::nth_element(moving.begin(), moving.begin() + k, moving.end());

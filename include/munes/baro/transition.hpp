@@ -32,7 +32,7 @@ struct KindParams {
   double moving_speed_mps = 0.08;
 };
 
-/// Cruise speed over [t_start, t_end] of a vertical-speed profile.
+/// Cruise speed over [t_start, t_end] of a vertical-speed profile (sorted by stamp).
 double cruise_speed(const std::vector<AltitudeSample>& vertical_speed, double t_start, double t_end,
                     const KindParams& params);
 TransitionKind classify_kind(double cruise_speed_mps, const KindParams& params);
