@@ -18,8 +18,8 @@ int run_bag_info(const BagInfoOptions& o) {
     j["end"] = info.end;
     j["duration_s"] = info.duration();
     for (const auto& t : info.topics)
-      j["topics"].push_back({{"topic", t.topic}, {"type", t.type}, {"count", t.count},
-                             {"rate_hz", t.rate_hz()}});
+      j["topics"].push_back(
+          {{"topic", t.topic}, {"type", t.type}, {"count", t.count}, {"rate_hz", t.rate_hz()}});
     std::cout << j.dump(2) << "\n";
     return kOk;
   }
