@@ -10,6 +10,7 @@
 
 #include "munes/baro/pressure_altitude.hpp"
 #include "munes/core/error.hpp"
+#include "munes/io/bag.hpp"
 #include "munes/io/pressure_csv.hpp"
 
 namespace fs = std::filesystem;
@@ -137,6 +138,25 @@ TEST_F(BaroCli, BadInputsAreOneLineErrorsWithExitCode2) {
       base + " --pressure-column baro_pressure --floors " + write("bad.json", "[{\"index\": 1}]"),
       "altitude_m");
   one_line_error(base + " --pressure-column other", "usable");  // all text: no samples
+}
+
+TEST_F(BaroCli, BagInputGivesTheSameLift) {
+  const std::string bag = (dir_ / "lift.bag").string();
+  {
+    munes::io::BagWriter writer(bag);
+    for (int i = 0; i < 700; ++i) {  // 10 Hz: 30 s still, a 7 m ride at 1 m/s, 33 s still
+      const double t = 100.0 + i * 0.1;
+      const double z = std::clamp(t - 130.0, 0.0, 7.0);
+      writer.write_pressure("/pressure", {t, munes::baro::pressure_from_altitude(z, 101000.0), 0});
+    }
+    writer.close();
+  }
+  ASSERT_EQ(munes("baro --bag " + bag + " --json"), 0) << err_;
+  const auto j = nlohmann::json::parse(out_);
+  ASSERT_EQ(j["transitions"].size(), 1u) << out_;
+  EXPECT_EQ(j["transitions"][0]["kind"], "elevator");
+  EXPECT_EQ(j["final_floor"], 2);
+  EXPECT_EQ(munes("baro --bag " + bag + " --pressure-topic /nothing"), 2);
 }
 
 TEST(PressureCsv, TimeAsSecondsOrIso8601) {

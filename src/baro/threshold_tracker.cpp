@@ -40,6 +40,10 @@ class ThresholdTracker : public FloorTracker {
         // The movement around the crossing: from the last still sample to the next one.
         std::size_t a = i, b = i;
         while (a > 0 && !still(a)) --a;
+        if (a == i)  // crept over the threshold (drift): start where it left the floor's band
+          while (a > 0 && std::abs(start_altitude + altitudes[a].altitude_m - reference) >
+                              0.5 * params_.floor_change_m)
+            --a;
         while (b + 1 < n && !still(b)) ++b;
         if (!out.transitions.empty() && out.transitions.back().t_end >= altitudes[i].stamp) {
           out.transitions.back().to_floor = next;  // same ride, one more storey
