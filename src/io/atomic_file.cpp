@@ -39,4 +39,8 @@ void write_file_atomically(const std::string& path,
   }
 }
 
+void write_file_atomically(const std::string& path, const std::string& content) {
+  write_file_atomically(path, [&](std::ostream& out) { out << content; });
+}
+
 }  // namespace munes::io

@@ -11,5 +11,7 @@ namespace munes::io {
 /// write succeeded. Throws InputError naming the path when it cannot write;
 /// exceptions from `fill` remove the temporary and propagate.
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& fill);
+/// The same for content already in memory.
+void write_file_atomically(const std::string& path, const std::string& content);
 
 }  // namespace munes::io
