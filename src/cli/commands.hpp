@@ -37,4 +37,36 @@ struct DemoOptions {
 };
 int run_demo(const DemoOptions& o);
 
+/// Where the navigation map comes from and how the robot moves (plan and tour).
+struct NavigationOptions {
+  std::string building;  // preset name or YAML spec
+  std::string map_dir;   // a `munes map` folder (not yet supported)
+  std::string voxels;    // a voxel CSV
+  double voxel_size = 0.5;
+  std::vector<std::string> elevators;  // "ID=FLOOR": where each car waits
+  bool call_ahead = false;
+  bool no_stairs = false;
+  double robot_speed = 1.0;
+  double elevator_speed = 1.0;
+  double stairs_speed = 0.0;  // 0 = robot speed
+  double door_time = 0.0;
+  bool json = false;
+  std::string svg_dir;
+};
+
+struct PlanOptions {
+  NavigationOptions nav;
+  std::string from;  // "F:x,y"
+  std::string to;
+};
+int run_plan(const PlanOptions& o);
+
+struct TourCliOptions {
+  NavigationOptions nav;
+  std::string stops_file;  // YAML: stops: ["F:x,y", ...], the first is the start
+  std::string order = "optimal";  // optimal | fixed
+  bool return_to_start = false;
+};
+int run_tour(const TourCliOptions& o);
+
 }  // namespace munes::cli

@@ -72,6 +72,36 @@ int main(int argc, char** argv) {
   demo_cmd->add_option("--out", demo.out, "output folder")->capture_default_str();
   demo_cmd->callback([&] { code = run_demo(demo); });
 
+  // munes plan / munes tour
+  auto add_navigation = [](CLI::App* cmd, NavigationOptions& n) {
+    cmd->add_option("--building", n.building, "building spec: preset name or YAML file");
+    cmd->add_option("--map", n.map_dir, "map folder written by munes map");
+    cmd->add_option("--voxels", n.voxels, "voxel CSV (x,y,z,kind)");
+    cmd->add_option("--voxel-size", n.voxel_size, "voxel size [m]")->capture_default_str();
+    cmd->add_option("--elevator", n.elevators, "ID=FLOOR: floor where that car waits (repeatable)");
+    cmd->add_flag("--call-ahead", n.call_ahead, "call the car when the robot starts walking");
+    cmd->add_flag("--no-stairs", n.no_stairs, "forbid stairs (wheeled robot)");
+    cmd->add_option("--robot-speed", n.robot_speed, "V_rbt [m/s]")->capture_default_str();
+    cmd->add_option("--elevator-speed", n.elevator_speed, "V_elv [m/s]")->capture_default_str();
+    cmd->add_option("--stairs-speed", n.stairs_speed, "along the slope [m/s], 0 = robot speed");
+    cmd->add_option("--door-time", n.door_time, "seconds per elevator door event (0 = off)");
+    cmd->add_flag("--json", n.json, "print JSON");
+    cmd->add_option("--svg", n.svg_dir, "write per-floor top views with the route to DIR");
+  };
+  PlanOptions plan;
+  auto* plan_cmd = app.add_subcommand("plan", "fastest route between two places, by elevator or stairs");
+  add_navigation(plan_cmd, plan.nav);
+  plan_cmd->add_option("--from", plan.from, "start F:x,y")->required();
+  plan_cmd->add_option("--to", plan.to, "goal F:x,y")->required();
+  plan_cmd->callback([&] { code = run_plan(plan); });
+  TourCliOptions tour;
+  auto* tour_cmd = app.add_subcommand("tour", "visit several places in the fastest order (MF-TSP)");
+  add_navigation(tour_cmd, tour.nav);
+  tour_cmd->add_option("--stops", tour.stops_file, "YAML with stops: [\"F:x,y\", ...]")->required();
+  tour_cmd->add_option("--order", tour.order, "optimal | fixed")->capture_default_str();
+  tour_cmd->add_flag("--return", tour.return_to_start, "return to the first stop");
+  tour_cmd->callback([&] { code = run_tour(tour); });
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

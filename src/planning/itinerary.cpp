@@ -37,6 +37,7 @@ Leg make_leg(const NavGraph& graph, const RoutePath& path, const CarFloors& cars
   leg.cars_after = cars_after(graph, path, cars_before);
   const PlannerConfig& config = graph.config();
   const double dz_size = graph.map().voxel_size().z;
+  const int base = graph.map().lowest_floor();  // segments report floor numbers
 
   for (std::size_t i = 0; i + 1 < path.nodes.size(); ++i) {
     const int a = path.nodes[i], b = path.nodes[i + 1];
@@ -45,24 +46,24 @@ Leg make_leg(const NavGraph& graph, const RoutePath& path, const CarFloors& cars
       Segment s;
       s.mode = mode;
       s.t_start_s = path.times[i];
-      s.floor_start = graph.floor(a);
+      s.floor_start = graph.floor(a) + base;
       s.points.push_back(point(graph, a));
       leg.segments.push_back(std::move(s));
     }
     Segment& s = leg.segments.back();
     s.t_end_s = path.times[i + 1];
-    s.floor_end = graph.floor(b);
+    s.floor_end = graph.floor(b) + base;
     s.length_m += (point(graph, b) - point(graph, a)).norm();
     s.points.push_back(point(graph, b));
     if (mode == MoveMode::kRide) {
       const int e = graph.elevator_of(b);
       const auto& elevator = graph.map().elevators()[e];
       s.elevator = elevator.id;
-      s.call_floor = cars_before[e];
-      s.board_floor = graph.floor(a);
-      s.exit_floor = graph.floor(b);
+      s.call_floor = cars_before[e] + base;
+      s.board_floor = graph.floor(a) + base;
+      s.exit_floor = graph.floor(b) + base;
       const double car_dz =
-          (graph.map().floor_z(s.board_floor) - graph.map().floor_z(s.call_floor)) * dz_size;
+          (graph.map().floor_z(graph.floor(a)) - graph.map().floor_z(cars_before[e])) * dz_size;
       const double travel = elevator_travel_time(config, car_dz);
       s.wait_s = config.call_ahead ? std::max(0.0, travel - s.t_start_s) : travel;
       s.door_s = 2.0 * config.elevator_door_time;

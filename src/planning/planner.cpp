@@ -53,6 +53,9 @@ CarFloors Planner::map_cars() const {
 CarFloors Planner::with_assignments(CarFloors cars,
                                     const std::vector<std::string>& assignments) const {
   const auto& map = graph_.map();
+  if (cars.size() != map.elevators().size())
+    throw InputError("expected the car floor of " + std::to_string(map.elevators().size()) +
+                     " elevators, got " + std::to_string(cars.size()));
   for (const std::string& a : assignments) {
     const auto eq = a.find('=');
     int floor = 0;
@@ -65,30 +68,33 @@ CarFloors Planner::with_assignments(CarFloors cars,
       throw InputError("no elevator " + a.substr(0, eq) + " in the map (it has " +
                        std::to_string(map.elevators().size()) + ")");
     const auto& served = map.elevators()[e].floors_served;
-    if (std::find(served.begin(), served.end(), floor) == served.end())
+    if (std::find(served.begin(), served.end(), floor - map.lowest_floor()) == served.end())
       throw InputError("elevator " + map.elevators()[e].id + " does not serve floor " +
                        std::to_string(floor));
-    cars[e] = floor;
+    cars[e] = floor - map.lowest_floor();
   }
   return cars;
 }
 
 int Planner::node_at(const Location& l, const std::string& role) const {
   const auto& map = graph_.map();
-  if (l.floor < 0 || l.floor >= map.floor_count())
+  const int f = l.floor - map.lowest_floor();
+  if (f < 0 || f >= map.floor_count())
     throw InputError(role + " " + to_string(l) + " is on floor " + std::to_string(l.floor) +
-                     ", but the map has floors 0.." + std::to_string(map.floor_count() - 1));
-  const int id = map.find(map.index_on_floor(l.floor, l.x, l.y));
+                     ", but the map has floors " + std::to_string(map.lowest_floor()) + ".." +
+                     std::to_string(map.lowest_floor() + map.floor_count() - 1));
+  const int id = map.find(map.index_on_floor(f, l.x, l.y));
   if (id >= 0 && map.voxel(id).kind == voxel::VoxelKind::kFloor) return id;
-  const int nearest = map.nearest_floor_voxel(l.floor, l.x, l.y);
+  const int nearest = map.nearest_floor_voxel(f, l.x, l.y);
   const Eigen::Vector3d p = map.position(map.voxel(nearest).index);
   throw InputError(role + " " + to_string(l) + " is not on a free floor voxel; the nearest is " +
                    to_string({l.floor, p.x(), p.y()}));
 }
 
 std::string Planner::no_route_message(int start, int goal) const {
-  const int sf = graph_.floor(start), gf = graph_.floor(goal);
-  if (sf == gf && search_.reachable_floors(start)[gf])
+  const int base = graph_.map().lowest_floor();
+  const int sf = graph_.floor(start) + base, gf = graph_.floor(goal) + base;
+  if (sf == gf && search_.reachable_floors(start)[gf - base])
     return "no route: floor " + std::to_string(gf) +
            " has separate parts and the goal is not in the start's part";
   std::string why = graph_.config().allow_stairs

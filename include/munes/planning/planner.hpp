@@ -10,7 +10,7 @@
 
 namespace munes::planning {
 
-/// A floor index and a metric position on that floor.
+/// A floor number (as the user sees it: index + map lowest_floor) and a metric position on it.
 struct Location {
   int floor = 0;
   double x = 0;

@@ -61,6 +61,10 @@ class NavigationMap {
 
   VoxelSize voxel_size() const { return size_; }
   int floor_count() const { return static_cast<int>(floor_z_.size()); }
+  /// Floors are indexed 0, 1, ... upward; users see index + lowest_floor()
+  /// (a building spec may start at floor 1 or at a basement -1).
+  int lowest_floor() const { return lowest_floor_; }
+  void set_lowest_floor(int number) { lowest_floor_ = number; }
   /// Voxel z index of floor f.
   int floor_z(int f) const { return floor_z_[static_cast<std::size_t>(f)]; }
 
@@ -69,6 +73,7 @@ class NavigationMap {
   int elevator_index(const std::string& id) const;
   /// Sets where the car of elevator e waits; throws InputError when it does not serve floor.
   void set_current_floor(int e, int floor);
+  void set_elevator_id(int e, std::string id) { elevators_.at(e).id = std::move(id); }
 
   Eigen::Vector3d position(VoxelIndex index) const {
     return {index.x * size_.x, index.y * size_.y, index.z * size_.z};
@@ -83,6 +88,7 @@ class NavigationMap {
   VoxelHashMap lookup_;
   VoxelSize size_;
   std::vector<int> floor_z_;
+  int lowest_floor_ = 0;
   std::vector<Elevator> elevators_;
 };
 
