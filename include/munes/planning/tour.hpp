@@ -24,7 +24,7 @@ struct TourOptions {
   /// Exact DP up to this many destinations, a heuristic beyond.
   int exact_max_destinations = 10;
   /// Leg searches the heuristic may run while improving an order (each is one Dijkstra).
-  std::size_t heuristic_search_budget = 600;
+  std::size_t heuristic_search_budget = 120;
 };
 
 struct Tour {
