@@ -7,6 +7,7 @@ foreach(src ${MUNES_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE munes munes_rosbag GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     MUNES_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     MUNES_REAL_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data/real"

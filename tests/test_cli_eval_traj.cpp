@@ -8,27 +8,16 @@
 #include <nlohmann/json.hpp>
 
 #include "munes/io/tum.hpp"
+#include "support/run_cli.hpp"
 
 using namespace munes;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out;
-};
+using test::CliRun;
 
-CliRun run(const std::string& args) {
-  const std::string out = (fs::temp_directory_path() / "munes_test_cli_eval_out.txt").string();
-  const int status =
-      std::system((std::string(MUNES_CLI) + " " + args + " >" + out + " 2>&1").c_str());
-  std::ifstream in(out);
-  CliRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1,
-           std::string(std::istreambuf_iterator<char>(in), {})};
-  fs::remove(out);
-  return r;
-}
+CliRun run(const std::string& args) { return test::run_cli(args); }
 
 std::string temp_path(const std::string& name) {
   return (fs::temp_directory_path() / ("munes_test_cli_eval_" + name)).string();

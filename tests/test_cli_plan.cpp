@@ -7,22 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/run_cli.hpp"
+
 namespace {
 
-struct CliResult {
-  int code;
-  std::string out;
-};
+using CliResult = munes::test::CliRun;
 
-CliResult munes(const std::string& args) {
-  const std::string command = std::string(MUNES_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+CliResult run_munes(const std::string& args) { return munes::test::run_cli(args); }
 
 std::string write_file(const std::string& name, const std::string& text) {
   const auto path = std::filesystem::temp_directory_path() / ("munes_cli_plan_" + name);
@@ -37,7 +28,7 @@ const char* kSplitMap =
 }  // namespace
 
 TEST(CliPlan, JsonItineraryOnAPreset) {
-  const CliResult r = munes("plan --building building1 --from 1:6.5,8 --to 2:6.5,8 --json");
+  const CliResult r = run_munes("plan --building building1 --from 1:6.5,8 --to 2:6.5,8 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["legs"].size(), 1u);
@@ -51,7 +42,7 @@ TEST(CliPlan, JsonItineraryOnAPreset) {
 
 TEST(CliPlan, NoRouteExitsWithThree) {
   const std::string csv = write_file("split.csv", kSplitMap);
-  const CliResult r = munes("plan --voxels " + csv + " --voxel-size 1 --from 0:0,0 --to 1:1,0");
+  const CliResult r = run_munes("plan --voxels " + csv + " --voxel-size 1 --from 0:0,0 --to 1:1,0");
   EXPECT_EQ(r.code, 3);
   EXPECT_EQ(r.out,
             "munes: error: no route: floor 1 is not connected to floor 0 (no stairs or elevator "
@@ -80,7 +71,7 @@ TEST(CliPlan, BadInputIsOneLineAndExitsWithTwo) {
        "munes: error: no elevator E9 in the map (it has 1)\n"},
   };
   for (const Case& c : cases) {
-    const CliResult r = munes(c.args);
+    const CliResult r = run_munes(c.args);
     EXPECT_EQ(r.code, 2) << c.args;
     EXPECT_EQ(r.out, c.message) << c.args;
   }
@@ -91,10 +82,10 @@ TEST(CliPlan, WheeledRobotWithoutElevatorHasNoRoute) {
   const std::string csv =
       write_file("stairs.csv", "x,y,z,kind\n0,0,0,floor\n1,0,1,stairs\n2,0,2,floor\n");
   const CliResult r =
-      munes("plan --voxels " + csv + " --voxel-size 1 --no-stairs --from 0:0,0 --to 1:2,0");
+      run_munes("plan --voxels " + csv + " --voxel-size 1 --no-stairs --from 0:0,0 --to 1:2,0");
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.out.find("stairs are forbidden and no elevator links them"), std::string::npos);
-  EXPECT_EQ(munes("plan --voxels " + csv + " --voxel-size 1 --from 0:0,0 --to 1:2,0").code, 0);
+  EXPECT_EQ(run_munes("plan --voxels " + csv + " --voxel-size 1 --from 0:0,0 --to 1:2,0").code, 0);
 }
 
 TEST(CliTour, FixedOrderWithReturnAndSvg) {
@@ -102,7 +93,7 @@ TEST(CliTour, FixedOrderWithReturnAndSvg) {
       "stops.yaml", "stops: [\"5:20,9\", \"4:20,9\", \"3:15,9\", \"2:10,9\", \"1:8,9\"]\n");
   const auto svg = std::filesystem::temp_directory_path() / "munes_cli_plan_svg";
   std::filesystem::remove_all(svg);
-  const CliResult r = munes("tour --building tower5 --stops " + stops +
+  const CliResult r = run_munes("tour --building tower5 --stops " + stops +
                             " --order fixed --return --elevator E0=1 --json --svg " + svg.string());
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
@@ -110,6 +101,6 @@ TEST(CliTour, FixedOrderWithReturnAndSvg) {
   EXPECT_EQ(j["legs"].size(), 5u);
   for (int f = 1; f <= 5; ++f)
     EXPECT_TRUE(std::filesystem::exists(svg / ("floor_" + std::to_string(f) + ".svg")));
-  EXPECT_EQ(munes("tour --building tower5 --stops " + stops + " --order random").code, 2);
-  EXPECT_EQ(munes("tour --building tower5 --stops /nonexistent.yaml").code, 2);
+  EXPECT_EQ(run_munes("tour --building tower5 --stops " + stops + " --order random").code, 2);
+  EXPECT_EQ(run_munes("tour --building tower5 --stops /nonexistent.yaml").code, 2);
 }

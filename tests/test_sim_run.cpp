@@ -12,6 +12,7 @@
 #include "munes/io/tum.hpp"
 #include "munes/sim/barometer.hpp"
 #include "munes/sim/scenario.hpp"
+#include "support/run_cli.hpp"
 
 using namespace munes;
 using namespace munes::sim;
@@ -144,13 +145,9 @@ TEST(Barometer, NoiseDriftAndZonesAreThere) {
 namespace {
 
 int run(const std::string& args, std::string* output = nullptr) {
-  const std::string log = (fs::temp_directory_path() / "munes_cli_test.log").string();
-  const int rc = std::system((std::string(MUNES_CLI) + " " + args + " > " + log + " 2>&1").c_str());
-  if (output) {
-    std::ifstream in(log);
-    output->assign(std::istreambuf_iterator<char>(in), {});
-  }
-  return WEXITSTATUS(rc);
+  const test::CliRun r = test::run_cli(args);
+  if (output) *output = r.out;
+  return r.code;
 }
 
 }  // namespace

@@ -1,0 +1,29 @@
+#pragma once
+// Runs the munes binary for end-to-end tests. Output is read through a pipe
+// (stdout and stderr together), so tests running in parallel never share a
+// file.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+namespace munes::test {
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+};
+
+inline CliRun run_cli(const std::string& args) {
+  const std::string command = std::string(MUNES_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  CliRun r;
+  if (!pipe) return r;
+  char buffer[4096];
+  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) r.out.append(buffer, n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace munes::test
