@@ -5,7 +5,10 @@
 // (re-anchoring). Plateaus are labelled with the nearest floor within half a
 // storey; a new floor is added only where none fits and dz passes the
 // floor-change threshold.
+#include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "trackers.hpp"
 
@@ -32,49 +35,151 @@ std::vector<Span> find_movements(const std::vector<AltitudeSample>& altitudes,
   return runs;
 }
 
-// Mean altitude of the plateau samples [first, last] within edge_s of `edge_stamp`.
-double edge_altitude(const std::vector<AltitudeSample>& altitudes, std::size_t first,
-                     std::size_t last, double edge_stamp, double edge_s) {
-  double sum = 0;
-  int count = 0;
-  for (std::size_t i = first; i <= last; ++i)
-    if (std::abs(altitudes[i].stamp - edge_stamp) <= edge_s)
-      sum += altitudes[i].altitude_m, ++count;
-  return sum / count;  // the edge sample itself always counts
+// Samples of a plateau [first, last] that measure its level next to a
+// movement: within level_window_s of the movement's side, less a guard of
+// level_guard_s (door transients, the lag of the mean in Eq. 1).
+std::vector<std::pair<double, double>> level_samples(const std::vector<AltitudeSample>& altitudes,
+                                                     std::size_t first, std::size_t last,
+                                                     bool near_end, const FloorTrackerParams& p) {
+  const double t_edge = near_end ? altitudes[last].stamp : altitudes[first].stamp;
+  const double span = altitudes[last].stamp - altitudes[first].stamp;
+  const double guard = span > 2 * p.level_guard_s ? p.level_guard_s : 0.0;
+  std::vector<std::pair<double, double>> pts;
+  for (std::size_t i = first; i <= last; ++i) {
+    const double d = std::abs(altitudes[i].stamp - t_edge);
+    if (d >= guard && d <= guard + p.level_window_s)
+      pts.push_back({altitudes[i].stamp, altitudes[i].altitude_m});
+  }
+  if (pts.empty()) pts.push_back({t_edge, near_end ? altitudes[last].altitude_m : altitudes[first].altitude_m});
+  return pts;
 }
 
-// A movement with the plateaus on either side measured.
+// The levels of the plateaus before and after a movement at t_mid. Both
+// share one weather-drift slope (z = a + b t, plus dz after), fitted over the
+// baseline they span with a prior that weather moves slowly, since the slope
+// is extrapolated to t_mid. Barometer noise is correlated over seconds, so
+// samples count in proportion to the time they cover, and Huber weights keep
+// a transient or a gust from moving the levels much.
+std::pair<double, double> levels_at(const std::vector<std::pair<double, double>>& before,
+                                    const std::vector<std::pair<double, double>>& after,
+                                    double t_mid, const FloorTrackerParams& p) {
+  auto sample_weight = [&](const std::vector<std::pair<double, double>>& pts) {
+    if (pts.size() < 2) return 1.0;
+    const double dt = (pts.back().first - pts.front().first) / (pts.size() - 1);
+    return std::min(1.0, dt / p.noise_correlation_s);
+  };
+  const double cb = sample_weight(before), ca = sample_weight(after);
+  const double prior = std::pow(p.level_noise_m / p.drift_prior_mps, 2);
+  Eigen::Vector3d x(0, 0, 0);  // level before at t_mid, slope, dz
+  std::vector<double> w(before.size() + after.size(), 1.0);
+  for (int iter = 0; iter < 4; ++iter) {
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    std::size_t i = 0;
+    auto add = [&](const std::vector<std::pair<double, double>>& pts, double is_after, double c) {
+      for (const auto& [t, z] : pts) {
+        const Eigen::Vector3d j(1.0, t - t_mid, is_after);
+        A += c * w[i] * j * j.transpose();
+        rhs += c * w[i] * j * z;
+        ++i;
+      }
+    };
+    add(before, 0.0, cb);
+    add(after, 1.0, ca);
+    A(1, 1) += prior;
+    x = A.ldlt().solve(rhs);
+    x(1) = std::clamp(x(1), -p.max_drift_mps, p.max_drift_mps);
+    i = 0;
+    auto reweight = [&](const std::vector<std::pair<double, double>>& pts, double is_after) {
+      for (const auto& [t, z] : pts) {
+        const double r = std::abs(z - (x(0) + x(1) * (t - t_mid) + is_after * x(2)));
+        w[i++] = r <= p.level_huber_m ? 1.0 : p.level_huber_m / r;
+      }
+    };
+    reweight(before, 0.0);
+    reweight(after, 1.0);
+  }
+  return {x(0), x(0) + x(2)};
+}
+
+// A floor change candidate: one or more movements between two plateaus long
+// enough to be "on a floor" (short stops inside a pressurised stairwell or a
+// car are part of it, so their pressure offsets cancel), with the levels of
+// those two plateaus extrapolated to the middle of the change.
 struct Movement {
   Span span;
+  Span main;  // the part with the largest altitude change: tells the kind
   double t_start = 0, t_end = 0;  // last still sample before, first still sample after
   double z_before = 0, z_after = 0;
 };
 
 std::vector<Movement> measure(const std::vector<AltitudeSample>& altitudes,
-                              const std::vector<Span>& spans, double edge_s) {
+                              const std::vector<Span>& spans, const FloorTrackerParams& p) {
   std::vector<Movement> out;
   const std::size_t n = altitudes.size();
-  for (std::size_t k = 0; k < spans.size(); ++k) {
+  // Plateau k lies before span k; plateau spans.size() after the last span.
+  auto plateau = [&](std::size_t k) -> std::pair<std::size_t, std::size_t> {
+    const std::size_t first = k == 0 ? 0 : spans[k - 1].last + 1;
+    const std::size_t last = k < spans.size() ? (spans[k].first == 0 ? 0 : spans[k].first - 1) : n - 1;
+    return {first, last};
+  };
+  auto long_enough = [&](std::size_t k) {
+    if (k == 0 || k == spans.size()) return true;  // the recording's ends
+    const auto [first, last] = plateau(k);
+    return last >= first && altitudes[last].stamp - altitudes[first].stamp >= p.settle_s;
+  };
+  // Groups of spans joined by short stops; group_of[q] = index of q's group.
+  std::vector<std::pair<std::size_t, std::size_t>> groups;
+  for (std::size_t k = 0; k < spans.size();) {
+    std::size_t j = k;  // last span of the group
+    while (j + 1 < spans.size() && !long_enough(j + 1)) ++j;
+    groups.push_back({k, j});
+    k = j + 1;
+  }
+  std::vector<std::size_t> group_of(spans.size());
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (std::size_t q = groups[g].first; q <= groups[g].second; ++q) group_of[q] = g;
+  for (const auto& [k, j] : groups) {
     Movement m;
-    m.span = spans[k];
-    const std::size_t before_first = k == 0 ? 0 : spans[k - 1].last + 1;
-    const std::size_t after_last = k + 1 < spans.size() ? spans[k + 1].first - 1 : n - 1;
-    if (m.span.first > before_first) {
-      const std::size_t edge = m.span.first - 1;
-      m.t_start = altitudes[edge].stamp;
-      m.z_before = edge_altitude(altitudes, before_first, edge, m.t_start, edge_s);
-    } else {
-      m.t_start = altitudes[m.span.first].stamp;
-      m.z_before = altitudes[m.span.first].altitude_m;
-    }
-    if (m.span.last < after_last) {
-      const std::size_t edge = m.span.last + 1;
-      m.t_end = altitudes[edge].stamp;
-      m.z_after = edge_altitude(altitudes, edge, after_last, m.t_end, edge_s);
-    } else {
-      m.t_end = altitudes[m.span.last].stamp;
-      m.z_after = altitudes[m.span.last].altitude_m;
-    }
+    m.span = {spans[k].first, spans[j].last};
+    m.main = spans[k];
+    for (std::size_t q = k; q <= j; ++q)
+      if (std::abs(altitudes[spans[q].last].altitude_m - altitudes[spans[q].first].altitude_m) >
+          std::abs(altitudes[m.main.last].altitude_m - altitudes[m.main.first].altitude_m))
+        m.main = spans[q];
+    const auto [b_first, b_last] = plateau(k);
+    const auto [a_first, a_last] = plateau(j + 1);
+    const bool has_before = spans[k].first > b_first || (k == 0 && spans[k].first > 0);
+    const bool has_after = spans[j].last < a_last;
+    m.t_start = has_before ? altitudes[spans[k].first - 1].stamp : altitudes[spans[k].first].stamp;
+    m.t_end = has_after ? altitudes[spans[j].last + 1].stamp : altitudes[spans[j].last].stamp;
+    const double t_mid = 0.5 * (m.t_start + m.t_end);
+    // Level windows reach across small wiggles (noise bursts the speed test
+    // took for movement) so they can be as long as level_window_s.
+    auto wiggle = [&](std::size_t q) {  // a lone small span, not part of a floor change
+      const auto [g0, g1] = groups[group_of[q]];
+      return g0 == g1 &&
+             std::abs(altitudes[spans[q].last].altitude_m - altitudes[spans[q].first].altitude_m) <
+                 p.wiggle_m;
+    };
+    std::size_t wb_first = b_first;
+    for (std::size_t q = k; q-- > 0 && wiggle(q) &&
+                            altitudes[spans[k].first].stamp - altitudes[spans[q].first].stamp <
+                                p.level_window_s + p.level_guard_s;)
+      wb_first = q == 0 ? 0 : spans[q - 1].last + 1;
+    std::size_t wa_last = a_last;
+    for (std::size_t q = j + 1; q < spans.size() && wiggle(q) &&
+                                altitudes[spans[q].last].stamp - altitudes[spans[j].last].stamp <
+                                    p.level_window_s + p.level_guard_s;
+         ++q)
+      wa_last = q + 1 < spans.size() ? spans[q + 1].first - 1 : n - 1;
+    const auto before = has_before ? level_samples(altitudes, wb_first, spans[k].first - 1, true, p)
+                                   : std::vector<std::pair<double, double>>{
+                                         {m.t_start, altitudes[spans[k].first].altitude_m}};
+    const auto after = has_after ? level_samples(altitudes, spans[j].last + 1, wa_last, false, p)
+                                 : std::vector<std::pair<double, double>>{
+                                       {m.t_end, altitudes[spans[j].last].altitude_m}};
+    std::tie(m.z_before, m.z_after) = levels_at(before, after, t_mid, p);
     out.push_back(m);
   }
   return out;
@@ -101,7 +206,7 @@ class PlateauTracker : public FloorTracker {
     const std::vector<AltitudeSample> speed =
         vertical_speed(altitudes, params_.speed_half_window_s);
     const std::vector<Movement> movements =
-        measure(altitudes, find_movements(altitudes, speed, params_), params_.edge_s);
+        measure(altitudes, find_movements(altitudes, speed, params_), params_);
 
     int floor = start_floor_;
     double frame = start_altitude;  // the current plateau's altitude in the table's frame
@@ -126,7 +231,8 @@ class PlateauTracker : public FloorTracker {
         t.from_floor = floor;
         t.to_floor = *label;
         t.dz_m = arrived - leave_frame;
-        t.cruise_speed_mps = cruise_speed(speed, t.t_start, t.t_end, params_.kind);
+        t.cruise_speed_mps = cruise_speed(speed, altitudes[m.main.first].stamp,
+                                          altitudes[m.main.last].stamp, params_.kind);
         t.kind = classify_kind(t.cruise_speed_mps, params_.kind);
         out.transitions.push_back(t);
         table.record_visit(*label, arrived);

@@ -31,8 +31,14 @@ class ThresholdTracker : public FloorTracker {
     double reference = start_altitude;
     for (std::size_t i = 0; i < n; ++i) {
       const double z = start_altitude + altitudes[i].altitude_m;
+      int last_step = 0;
       while (std::abs(z - reference) > params_.floor_change_m) {
         const int step = z > reference ? 1 : -1;
+        // A table with uneven storeys can put z between two floors, each more
+        // than the threshold away: stay on the one reached instead of
+        // stepping back and forth.
+        if (last_step != 0 && step != last_step) break;
+        last_step = step;
         const int next = floor + step;
         if (!table.find(next))
           table.add(

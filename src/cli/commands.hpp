@@ -106,4 +106,13 @@ struct TourCliOptions {
 };
 int run_tour(const TourCliOptions& o);
 
+struct EvalBaroSimOptions {
+  std::vector<std::string> buildings{"building1"};
+  std::vector<std::string> scenarios{"stairs", "elevator", "same-floor", "tour"};
+  int seeds = 10;
+  bool clean = false;
+  bool json = false;
+};
+int run_eval_baro_sim(const EvalBaroSimOptions& o);
+
 }  // namespace munes::cli

@@ -116,6 +116,15 @@ int main(int argc, char** argv) {
   baro_cmd->add_option("--out", baro.out, "JSON output file (default stdout)");
   baro_cmd->callback([&] { code = run_baro(baro); });
 
+  EvalBaroSimOptions eval_baro;
+  auto* baro_sim = eval->add_subcommand(
+      "baro", "floor labels and transitions from the barometer on simulated scenarios");
+  baro_sim->add_option("--buildings", eval_baro.buildings, "building presets")->capture_default_str();
+  baro_sim->add_option("--scenarios", eval_baro.scenarios, "scenarios")->capture_default_str();
+  baro_sim->add_option("--seeds", eval_baro.seeds, "trials per scenario (seeds 1..N)")->capture_default_str();
+  baro_sim->add_flag("--clean", eval_baro.clean, "barometer without systematic effects");
+  baro_sim->add_flag("--json", eval_baro.json, "print JSON");
+  baro_sim->callback([&] { code = run_eval_baro_sim(eval_baro); });
   EvalBaroRealOptions eval_baro_real;
   auto* baro_real = eval->add_subcommand("baro-real", "floor labels on the real NYC phone trials");
   baro_real->add_option("--data", eval_baro_real.data, "directory of the trial CSV files");

@@ -14,8 +14,9 @@ std::vector<PressureSample> simulate_barometer(const BarometerConfig& c, const B
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   // Weather: a random trend of about drift_pa_per_hour plus a slow wander.
   const double trend = (0.5 + uni(rng)) * c.drift_pa_per_hour / 3600.0 * (uni(rng) < 0.5 ? -1 : 1);
-  const double wander_amp = 0.15 * c.drift_pa_per_hour;
-  const double wander_period = 900.0 + 1200.0 * uni(rng);
+  // Wander: a few Pa over tens of minutes (its slope stays under the trend's).
+  const double wander_amp = 0.05 * c.drift_pa_per_hour;
+  const double wander_period = 1200.0 + 1200.0 * uni(rng);
   const double wander_phase = 2 * M_PI * uni(rng);
   const double stair_offset = c.stairwell_overpressure_pa * (0.5 + uni(rng));
   const double stack = c.shaft_stack_pa_per_m * (0.5 + uni(rng)) * (uni(rng) < 0.5 ? -1 : 1);

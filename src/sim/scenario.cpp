@@ -177,8 +177,8 @@ Motion plan_scenario(const BuildingSpec& spec, const BuildingGeometry& geo, cons
       }
     }
   }
-  mb.pause(1.0);
-  while (duration > 0 && mb.time() < duration) P.walk_goals(mb, 1);
+  while (duration > 0 && mb.time() < duration - 10.0) P.walk_goals(mb, 1);
+  mb.pause(10.0);  // and stand still at the end, as a recording ends
   mb.finish();
 
   Motion m;

@@ -23,6 +23,16 @@ PressureZone zone_of(const BuildingGeometry& geo, const Eigen::Vector3d& p) {
 
 }  // namespace
 
+BarometerInput barometer_input(const BuildingSpec& spec, const BuildingGeometry& geo,
+                               const Motion& m, const Eigen::Isometry3d& mount) {
+  BarometerInput in;
+  in.altitude_at = [&m, mount](double t) { return sensor_pose(m, mount, t).translation().z(); };
+  in.zone_at = [&geo, &m](double t) { return zone_of(geo, m.base.pose_at(t).position); };
+  in.door_events = m.door_events;
+  in.shaft_neutral_z = spec.floor_z(spec.lowest_floor) + spec.floor_count * spec.floor_height / 2;
+  return in;
+}
+
 SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& cfg,
                           const SimulationSink& sink) {
   const BuildingGeometry geo = build_geometry(spec);
@@ -50,11 +60,7 @@ SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& cfg,
   }
 
   // Pressure for the whole run (cheap), merged into the scan stream by time.
-  BarometerInput bin;
-  bin.altitude_at = [&](double t) { return sensor_pose(m, cfg.mount, t).translation().z(); };
-  bin.zone_at = [&](double t) { return zone_of(geo, m.base.pose_at(t).position); };
-  bin.door_events = m.door_events;
-  bin.shaft_neutral_z = spec.floor_z(spec.lowest_floor) + spec.floor_count * spec.floor_height / 2;
+  const BarometerInput bin = barometer_input(spec, geo, m, cfg.mount);
   std::vector<PressureSample> pressure = simulate_barometer(cfg.barometer, bin, 0.0, m.duration, cfg.seed);
   res.pressure_samples = pressure.size();
 

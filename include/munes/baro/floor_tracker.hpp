@@ -33,8 +33,28 @@ struct FloorTrackerParams {
   /// Still gaps shorter than this join the movements around them (a stair
   /// landing, a lift slowing down) [s].
   double merge_gap_s = 3.0;
-  /// Altitude at a plateau's edge: mean over this long next to the movement [s].
-  double edge_s = 4.0;
+  /// A still stretch shorter than this is a stop within a floor change (a
+  /// landing in a pressurised stairwell, a car waiting with closed doors),
+  /// not a floor [s].
+  double settle_s = 15.0;
+  /// A floor's level next to a change: samples over at most this much of the
+  /// plateau, both sides fitted with one weather-drift slope [s].
+  double level_window_s = 40.0;
+  /// Movements that change the altitude less than this are noise for the
+  /// level windows, which reach across them [m].
+  double wiggle_m = 0.5;
+  /// Residuals beyond this are down-weighted in the level fit (Huber) [m].
+  double level_huber_m = 0.15;
+  /// Samples this close to a movement do not count for a floor's level [s].
+  double level_guard_s = 3.0;
+  /// Barometer noise is correlated over about this long (phones filter) [s].
+  double noise_correlation_s = 6.0;
+  /// Typical altitude noise of the averaged signal on a plateau [m].
+  double level_noise_m = 0.07;
+  /// Prior on the weather-drift slope: 3 mm/s is about 1.3 hPa/h [m/s].
+  double drift_prior_mps = 0.003;
+  /// Fitted drift is clamped to this (3 hPa/h is a passing front) [m/s].
+  double max_drift_mps = 0.007;
   /// A plateau matches a floor within max(match_min_m, match_storey_fraction * storey).
   double match_min_m = 1.0;
   double match_storey_fraction = 0.5;

@@ -23,7 +23,7 @@ struct Transition {
 struct KindParams {
   /// Lifts cruise at about 1 m/s or faster; people and robots on stairs climb at
   /// 0.15 to 0.35 m/s. The boundary sits between the two.
-  double elevator_min_speed_mps = 0.55;
+  double elevator_min_speed_mps = 0.45;
   /// Which quantile of |v| over the moving samples counts as the cruise speed:
   /// high enough to skip a lift's ramps, low enough to skip a pressure step at a
   /// stairwell door.

@@ -48,6 +48,11 @@ struct SimulationResult {
 /// Pose of the sensor in the building frame at relative time t.
 Eigen::Isometry3d sensor_pose(const Motion& motion, const Eigen::Isometry3d& mount, double t);
 
+/// What the barometer model needs of a run: the sensor's altitude and the
+/// pressure zone it is in (stairwell, elevator shaft) over time.
+BarometerInput barometer_input(const BuildingSpec& spec, const BuildingGeometry& geometry,
+                               const Motion& motion, const Eigen::Isometry3d& mount);
+
 SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& config,
                           const SimulationSink& sink);
 
