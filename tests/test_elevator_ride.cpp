@@ -3,6 +3,10 @@
 #include "munes/baro/elevator_ride.hpp"
 #include "munes/io/pcd.hpp"
 #include "munes/sim/simulate.hpp"
+#include "support/run_cli.hpp"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
 
 using namespace munes;
 
@@ -69,4 +73,19 @@ TEST(ElevatorRide, SimulatedRideIsFoundAndCoversTheCarMotion) {
   EXPECT_TRUE(moving_seen);
   EXPECT_LT(ride.mean_squared_distance, 2.0);
   RecordProperty("ride_msd_m2", std::to_string(ride.mean_squared_distance));
+}
+
+TEST(ElevatorRide, BaroCommandUsesTheScansOfABag) {
+  const std::string out = (std::filesystem::temp_directory_path() / "munes_baro_lidar").string();
+  std::filesystem::remove_all(out);
+  auto r = munes::test::run_cli("simulate --scenario tour --building building1 --seed 3 "
+                                "--azimuth-step 2 -q --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = munes::test::run_cli("baro --bag " + out + "/run.bag --start-floor 1 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["transitions"].size(), 2u) << r.out;
+  EXPECT_EQ(j["transitions"][0]["kind"], "stairs");
+  EXPECT_EQ(j["transitions"][1]["kind"], "elevator");
+  EXPECT_EQ(j["final_floor"], 1);
 }

@@ -32,12 +32,16 @@ void apply_elevator_rides(std::vector<Transition>& transitions,
                           const std::vector<TimeInterval>& rides, double min_overlap) {
   if (rides.empty()) return;
   for (Transition& t : transitions) {
-    double overlap = 0;
-    for (const TimeInterval& r : rides)
-      overlap += std::max(0.0, std::min(t.t_end, r.end) - std::max(t.t_start, r.start));
-    const double duration = std::max(t.t_end - t.t_start, 1e-9);
-    t.kind =
-        overlap / duration >= min_overlap ? TransitionKind::kElevator : TransitionKind::kStairs;
+    // A floor change can span more than the ride (the walk in, waiting with
+    // closed doors): it is a ride when most of a ride lies within it, or it
+    // lies mostly within a ride.
+    bool ride = false;
+    for (const TimeInterval& r : rides) {
+      const double overlap = std::max(0.0, std::min(t.t_end, r.end) - std::max(t.t_start, r.start));
+      const double shorter = std::max(std::min(t.t_end - t.t_start, r.end - r.start), 1e-9);
+      ride |= overlap / shorter >= min_overlap;
+    }
+    t.kind = ride ? TransitionKind::kElevator : TransitionKind::kStairs;
   }
 }
 

@@ -1,9 +1,11 @@
 #include <cstdio>
+#include <functional>
 #include <iostream>
 
 #include "commands.hpp"
 #include "munes/baro/baro_json.hpp"
 #include "munes/baro/baro_pipeline.hpp"
+#include "munes/baro/elevator_ride.hpp"
 #include "munes/baro/pressure_unit.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/atomic_file.hpp"
@@ -13,7 +15,8 @@
 namespace munes::cli {
 namespace {
 
-std::vector<PressureSample> read_input(const BaroCommandOptions& o, baro::SampleReport& report) {
+std::vector<PressureSample> read_input(const BaroCommandOptions& o, baro::SampleReport& report,
+                                       std::vector<baro::TimeInterval>& rides) {
   if (!o.csv.empty()) {
     io::PressureCsvOptions csv;
     csv.time_column = o.time_column;
@@ -28,7 +31,20 @@ std::vector<PressureSample> read_input(const BaroCommandOptions& o, baro::Sample
     std::vector<PressureSample> samples;
     io::BagReadOptions bag;
     bag.pressure_topic = o.pressure_topic;
-    io::read_bag(o.bag, bag, nullptr, [&](const PressureSample& s) { samples.push_back(s); });
+    bag.scan_topic = o.scan_topic;
+    // Scans, when present, tell elevator rides apart (mean squared distance).
+    baro::ElevatorRideDetector detector;
+    std::size_t scans = 0;
+    std::function<void(const Scan&)> on_scan;
+    if (!o.no_lidar)
+      on_scan = [&](const Scan& s) {
+        detector.add(s);
+        ++scans;
+      };
+    io::read_bag(o.bag, bag, on_scan, [&](const PressureSample& s) { samples.push_back(s); });
+    detector.finish();
+    if (scans > 0)
+      for (const auto& r : detector.intervals()) rides.push_back({r.t_start, r.t_end});
     if (samples.empty()) throw InputError(o.bag + " has no messages on " + o.pressure_topic);
     report.read = samples.size();
     return samples;
@@ -63,7 +79,7 @@ int run_baro(const BaroCommandOptions& o) {
   options.start_floor = o.start_floor;
   if (!o.floors.empty()) options.known_floors = baro::read_floor_table(o.floors);
   baro::SampleReport report;
-  const std::vector<PressureSample> samples = read_input(o, report);
+  const std::vector<PressureSample> samples = read_input(o, report, options.elevator_rides);
   const baro::BaroResult result = baro::process_pressure(samples, options, report);
   if (o.json || !o.out.empty()) {
     const std::string text = baro::result_json(result).dump(2) + "\n";

@@ -53,6 +53,8 @@ struct BaroCommandOptions {
   std::string csv;
   std::string bag;
   std::string pressure_topic = "/pressure";
+  std::string scan_topic = "/velodyne_points";  ///< LiDAR elevator-ride detection
+  bool no_lidar = false;
   std::string time_column = "time";
   std::string pressure_column = "pressure";
   std::string pressure_unit = "Pa";

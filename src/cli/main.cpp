@@ -98,6 +98,9 @@ int main(int argc, char** argv) {
       baro_cmd->add_option("--bag", baro.bag, "ROS1 bag with sensor_msgs/FluidPressure");
   baro_csv->excludes(baro_bag);
   baro_cmd->add_option("--pressure-topic", baro.pressure_topic, "bag topic")->capture_default_str();
+  baro_cmd->add_option("--scan-topic", baro.scan_topic, "LiDAR topic for elevator-ride detection")
+      ->capture_default_str();
+  baro_cmd->add_flag("--no-lidar", baro.no_lidar, "tell stairs from elevators by vertical speed only");
   baro_cmd->add_option("--time-column", baro.time_column, "CSV column: seconds or ISO-8601")
       ->capture_default_str();
   baro_cmd->add_option("--pressure-column", baro.pressure_column, "CSV pressure column")

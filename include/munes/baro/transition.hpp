@@ -44,7 +44,7 @@ struct TimeInterval {
 };
 
 /// Hook for the LiDAR elevator-ride detector: a transition that overlaps a ride
-/// interval for at least `min_overlap` of its own duration becomes `elevator`,
+/// interval for at least `min_overlap` of the shorter of the two becomes `elevator`,
 /// any other becomes `stairs`. Without rides (scans absent) keep the barometric kind.
 void apply_elevator_rides(std::vector<Transition>& transitions,
                           const std::vector<TimeInterval>& rides, double min_overlap = 0.5);
