@@ -48,4 +48,29 @@ struct EvalTrajOptions {
 };
 int run_eval_traj(const EvalTrajOptions& o);
 
+/// `munes odometry`: LiDAR odometry of a bag's scans to a TUM trajectory.
+struct OdometryOptions {
+  std::string bag;
+  std::string out;
+  std::string scan_topic = "/velodyne_points";
+  double keyframe_distance = 0.25;  ///< [m]
+  double keyframe_angle_deg = 5.0;
+  bool quiet = false;
+};
+int run_odometry(const OdometryOptions& o);
+
+/// `munes eval odometry`: simulate, run the odometry without the barometer,
+/// print mean and worst per building x scenario.
+struct EvalOdometryOptions {
+  std::vector<std::string> buildings{"building1", "tower5", "campus"};
+  std::vector<std::string> scenarios{"stairs", "elevator", "same-floor", "tour"};
+  int seeds = 10;
+  unsigned long long first_seed = 1;
+  double duration = 0;
+  double azimuth_step_deg = 0.2;
+  bool json = false;
+  bool quiet = false;
+};
+int run_eval_odometry(const EvalOdometryOptions& o);
+
 }  // namespace munes::cli

@@ -87,6 +87,34 @@ int main(int argc, char** argv) {
   traj->add_flag("--align-scale", eval_traj.align_scale, "align with scale too (Sim(3))");
   traj->add_flag("--json", eval_traj.json, "print JSON");
   traj->callback([&] { code = run_eval_traj(eval_traj); });
+  EvalOdometryOptions eval_odom;
+  auto* eodom = eval->add_subcommand(
+      "odometry", "simulate runs and evaluate the LiDAR odometry (RPE, stairs, elevator)");
+  eodom->add_option("--buildings", eval_odom.buildings, "presets or YAML specs")
+      ->capture_default_str();
+  eodom->add_option("--scenarios", eval_odom.scenarios, "stairs elevator same-floor tour")
+      ->capture_default_str();
+  eodom->add_option("--seeds", eval_odom.seeds, "runs per building and scenario")
+      ->capture_default_str();
+  eodom->add_option("--first-seed", eval_odom.first_seed, "seed of the first run")
+      ->capture_default_str();
+  eodom->add_option("--duration", eval_odom.duration, "cut or stretch runs to this length [s]");
+  eodom->add_option("--azimuth-step", eval_odom.azimuth_step_deg, "LiDAR azimuth step [deg]")
+      ->capture_default_str();
+  eodom->add_flag("--json", eval_odom.json, "print JSON (every run and the summary)");
+  eodom->add_flag("-q,--quiet", eval_odom.quiet, "no progress lines");
+  eodom->callback([&] { code = run_eval_odometry(eval_odom); });
+
+  // munes odometry
+  OdometryOptions odom;
+  auto* odom_cmd = app.add_subcommand("odometry", "LiDAR odometry of a bag to a TUM trajectory");
+  odom_cmd->add_option("--bag", odom.bag, "ROS1 bag with PointCloud2 scans")->required();
+  odom_cmd->add_option("--out", odom.out, "output trajectory (TUM)")->required();
+  odom_cmd->add_option("--scan-topic", odom.scan_topic, "PointCloud2 topic")->capture_default_str();
+  odom_cmd->add_option("--keyframe-distance", odom.keyframe_distance, "[m]")->capture_default_str();
+  odom_cmd->add_option("--keyframe-angle", odom.keyframe_angle_deg, "[deg]")->capture_default_str();
+  odom_cmd->add_flag("-q,--quiet", odom.quiet, "print only warnings and errors");
+  odom_cmd->callback([&] { code = run_odometry(odom); });
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,98 @@
+#pragma once
+// The LiDAR odometry pipeline: one verb, process(scan). Per scan: crop,
+// deskew with the constant-velocity motion, downsample, predict, register to
+// the local map, update the map, maybe make a keyframe.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "munes/core/types.hpp"
+#include "munes/odometry/adaptive_threshold.hpp"
+#include "munes/odometry/keyframe.hpp"
+#include "munes/odometry/local_map.hpp"
+#include "munes/odometry/preprocessing.hpp"
+#include "munes/odometry/registration.hpp"
+
+namespace munes::odometry {
+
+struct OdometryConfig {
+  PreprocessingConfig preprocessing;
+  LocalMapConfig map;
+  RegistrationConfig registration;
+  AdaptiveThresholdConfig threshold;
+  KeyframeConfig keyframes;
+  /// Scan voxel grids, as fractions of the map voxel (KISS-ICP's choice):
+  /// the map gets the finer one, registration uses the coarser one.
+  double map_voxel_factor = 0.3;
+  double registration_voxel_factor = 0.6;
+  bool deskew = true;
+  /// Where the geometry does not constrain vertical motion (inside a closed
+  /// lift car) the prediction keeps the altitude instead of extrapolating a
+  /// vertical velocity: the barometer, not the LiDAR, sees the ride.
+  bool hold_unconstrained_vertical = true;
+  bool keep_keyframes = true;  ///< store keyframes (with their scans) in memory
+};
+
+/// Wall time of each stage of one scan [ms].
+struct StageTimes {
+  double crop = 0, deskew = 0, downsample = 0, registration = 0, map_update = 0;
+  double total() const { return crop + deskew + downsample + registration + map_update; }
+};
+
+/// What happened to one input scan.
+struct OdometryStep {
+  bool accepted = false;
+  std::string skip_reason;  ///< when not accepted
+  StampedPose pose;         ///< sensor pose at the scan stamp, odometry frame
+  RegistrationQuality quality;
+  bool keyframe = false;
+  std::size_t input_points = 0, cropped_points = 0, map_points = 0, registration_points = 0;
+  StageTimes times;
+};
+
+struct OdometrySummary {
+  std::size_t scans = 0, accepted = 0, skipped = 0, keyframes = 0;
+  std::size_t degenerate = 0, vertical_degenerate = 0, failed = 0;
+  std::size_t non_finite_points = 0;
+  double path_length_m = 0;
+  double total_ms = 0;
+};
+
+class LidarOdometry {
+ public:
+  /// `warn` receives one line per problem kind (missing time field,
+  /// non-finite points, ...) the first time it occurs; skipped scans are
+  /// reported each time.
+  explicit LidarOdometry(const OdometryConfig& config = {},
+                         std::function<void(const std::string&)> warn = {});
+
+  OdometryStep process(const Scan& scan);
+
+  /// One pose per accepted scan.
+  const std::vector<StampedPose>& trajectory() const { return trajectory_; }
+  const std::vector<Keyframe>& keyframes() const { return keyframes_; }
+  const OdometrySummary& summary() const { return summary_; }
+  const LocalMap& local_map() const { return map_; }
+  const OdometryConfig& config() const { return config_; }
+
+ private:
+  void warn_once(const std::string& kind, const std::string& message);
+  Eigen::Isometry3d predicted_motion(double dt) const;
+
+  OdometryConfig config_;
+  std::function<void(const std::string&)> warn_;
+  std::vector<std::string> warned_;
+  LocalMap map_;
+  AdaptiveThreshold threshold_;
+  std::vector<StampedPose> trajectory_;
+  std::vector<Keyframe> keyframes_;
+  OdometrySummary summary_;
+  Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();  ///< between the last two scans
+  double last_motion_dt_ = 0;
+  double last_stamp_ = 0;
+  bool vertical_unconstrained_ = false;
+  Eigen::Isometry3d last_keyframe_pose_ = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace munes::odometry

@@ -1,0 +1,79 @@
+#pragma once
+// The local map scans are registered to: a voxel hash of points, at most a
+// few per voxel, each with the plane fitted through its neighbourhood.
+// Voxels further than `max_distance` from the sensor are forgotten, so the
+// map stays small and old drift does not pull on new scans.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "munes/odometry/voxel_index.hpp"
+
+namespace munes::odometry {
+
+struct LocalMapConfig {
+  double voxel_size = 0.5;         ///< [m]
+  int max_points_per_voxel = 20;   ///< KISS-ICP's default
+  double min_point_spacing = 0.1;  ///< within a voxel [m]: spreads its points
+  double max_distance = 30.0;      ///< voxels further from the sensor are dropped [m]
+  double normal_radius = 0.5;      ///< neighbourhood of a plane fit [m]
+  int min_normal_neighbors = 6;
+  double max_plane_thickness = 0.05;  ///< smallest / middle eigenvalue ratio of a plane
+};
+
+/// A map point and the plane n . x = offset through its neighbourhood; the
+/// normal faces the sensor that saw it.
+struct MapPoint {
+  Eigen::Vector3d position;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  double offset = 0;
+  bool has_plane = false;
+};
+
+/// The plane a query point is matched to.
+struct PlaneMatch {
+  Eigen::Vector3d normal;
+  double offset = 0;
+};
+
+class LocalMap {
+ public:
+  explicit LocalMap(const LocalMapConfig& config = {});
+
+  /// Adds world points seen from `sensor_position` (voxels that are full or
+  /// points too close to one already there are skipped), fits planes for new
+  /// points and for older ones that lacked one, and drops far voxels.
+  void update(const std::vector<Eigen::Vector3d>& world_points,
+              const Eigen::Vector3d& sensor_position);
+
+  /// The plane of the nearest map point within `max_distance` (at most one
+  /// voxel size) whose plane faces `viewpoint`; false when there is none.
+  bool match(const Eigen::Vector3d& query, double max_distance, const Eigen::Vector3d& viewpoint,
+             PlaneMatch* match) const;
+
+  bool empty() const { return points_ == 0; }
+  std::size_t size() const { return points_; }
+  std::size_t voxels() const { return voxels_.size(); }
+  std::vector<Eigen::Vector3d> point_positions() const;
+  void clear();
+  const LocalMapConfig& config() const { return config_; }
+
+ private:
+  struct Voxel {
+    VoxelCoord coord;
+    std::vector<MapPoint> points;
+  };
+  void fit_planes(const std::vector<std::uint32_t>& touched,
+                  const Eigen::Vector3d& sensor_position);
+  void fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position) const;
+  void drop_far_voxels(const Eigen::Vector3d& sensor_position);
+
+  LocalMapConfig config_;
+  double inverse_voxel_;
+  std::vector<Voxel> voxels_;
+  VoxelIndex index_;
+  std::size_t points_ = 0;
+  Eigen::Vector3d last_pruned_at_ = Eigen::Vector3d::Constant(1e300);
+};
+
+}  // namespace munes::odometry

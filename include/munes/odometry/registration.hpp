@@ -1,0 +1,45 @@
+#pragma once
+// Point-to-plane registration of a scan to the local map: Gauss-Newton on
+// SE(3) with a Geman-McClure kernel, solved in the subspace the geometry
+// constrains.
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "munes/odometry/degeneracy.hpp"
+#include "munes/odometry/local_map.hpp"
+
+namespace munes::odometry {
+
+struct RegistrationConfig {
+  int max_iterations = 15;                ///< correspondence searches
+  int inner_iterations = 3;               ///< Gauss-Newton steps on fixed matches
+  double convergence_translation = 5e-4;  ///< [m] stop when a search round moves less
+  double convergence_rotation = 5e-5;     ///< [rad]
+  /// Normalised eigenvalue below which a direction counts as unconstrained.
+  /// A room gives about 0.1..0.5 in every direction; a bare corridor below
+  /// 0.001 along it.
+  double degeneracy_threshold = 0.002;
+  std::size_t min_correspondences = 30;
+};
+
+struct RegistrationResult {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< sensor in the map frame
+  int iterations = 0;                                      ///< correspondence searches
+  bool converged = false;
+  std::size_t correspondences = 0;  ///< source points matched to a plane
+  std::size_t source_points = 0;
+  double rms_residual = 0;  ///< point-to-plane, weighted [m]
+  Degeneracy degeneracy;
+  /// Fewer than min_correspondences matches: the pose is the initial guess.
+  bool failed = false;
+};
+
+/// Registers `source` (sensor frame) to `map` starting from `initial`.
+/// Correspondences farther than `max_correspondence_distance` are ignored;
+/// `kernel_scale` is the Geman-McClure scale of the residual [m].
+RegistrationResult register_scan(const std::vector<Eigen::Vector3d>& source, const LocalMap& map,
+                                 const Eigen::Isometry3d& initial,
+                                 double max_correspondence_distance, double kernel_scale,
+                                 const RegistrationConfig& config = {});
+
+}  // namespace munes::odometry

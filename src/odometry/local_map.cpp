@@ -1,0 +1,160 @@
+#include "munes/odometry/local_map.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+
+namespace munes::odometry {
+
+LocalMap::LocalMap(const LocalMapConfig& config)
+    : config_(config), inverse_voxel_(1.0 / config.voxel_size) {}
+
+void LocalMap::clear() {
+  voxels_.clear();
+  index_.clear();
+  points_ = 0;
+  last_pruned_at_ = Eigen::Vector3d::Constant(1e300);
+}
+
+std::vector<Eigen::Vector3d> LocalMap::point_positions() const {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points_);
+  for (const Voxel& v : voxels_)
+    for (const MapPoint& p : v.points) out.push_back(p.position);
+  return out;
+}
+
+void LocalMap::update(const std::vector<Eigen::Vector3d>& world_points,
+                      const Eigen::Vector3d& sensor_position) {
+  const double spacing2 = config_.min_point_spacing * config_.min_point_spacing;
+  const auto capacity = static_cast<std::size_t>(config_.max_points_per_voxel);
+  std::vector<std::uint32_t> touched;
+  std::vector<char> is_touched(voxels_.size(), 0);
+  for (const Eigen::Vector3d& p : world_points) {
+    const VoxelCoord c = voxel_of(p, inverse_voxel_);
+    bool inserted = false;
+    const std::uint32_t slot =
+        index_.insert(pack_voxel(c), static_cast<std::uint32_t>(voxels_.size()), &inserted);
+    if (inserted) {
+      voxels_.push_back({c, {}});
+      voxels_.back().points.reserve(capacity);
+      is_touched.push_back(0);
+    }
+    std::vector<MapPoint>& pts = voxels_[slot].points;
+    if (pts.size() >= capacity) continue;
+    const bool crowded = std::any_of(pts.begin(), pts.end(), [&](const MapPoint& q) {
+      return (q.position - p).squaredNorm() < spacing2;
+    });
+    if (crowded) continue;
+    pts.push_back({p});
+    ++points_;
+    if (!is_touched[slot]) {
+      is_touched[slot] = 1;
+      touched.push_back(slot);
+    }
+  }
+  fit_planes(touched, sensor_position);
+  drop_far_voxels(sensor_position);
+}
+
+void LocalMap::fit_planes(const std::vector<std::uint32_t>& touched,
+                          const Eigen::Vector3d& sensor_position) {
+  // Every point of a voxel that gained points is refitted if it has no plane
+  // yet: early, sparse views leave points without one.
+  tbb::parallel_for(std::size_t{0}, touched.size(), [&](std::size_t i) {
+    for (MapPoint& p : voxels_[touched[i]].points)
+      if (!p.has_plane) fit_plane(p, sensor_position);
+  });
+}
+
+void LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position) const {
+  const double r2 = config_.normal_radius * config_.normal_radius;
+  const int reach = static_cast<int>(std::ceil(config_.normal_radius * inverse_voxel_));
+  const VoxelCoord c = voxel_of(point.position, inverse_voxel_);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  int n = 0;
+  for (int dx = -reach; dx <= reach; ++dx)
+    for (int dy = -reach; dy <= reach; ++dy)
+      for (int dz = -reach; dz <= reach; ++dz) {
+        const std::uint32_t slot = index_.find(pack_voxel(c + VoxelCoord(dx, dy, dz)));
+        if (slot == VoxelIndex::kNone) continue;
+        for (const MapPoint& q : voxels_[slot].points) {
+          const Eigen::Vector3d d = q.position - point.position;  // centred: no cancellation
+          if (d.squaredNorm() > r2) continue;
+          sum += d;
+          outer += d * d.transpose();
+          ++n;
+        }
+      }
+  if (n < config_.min_normal_neighbors) return;
+  const Eigen::Vector3d mean = sum / n;
+  const Eigen::Matrix3d covariance = outer / n - mean * mean.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(covariance);
+  const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
+  // A plane: thin across, spread in two directions (not a line of one ring).
+  if (!(lambda(1) > 0) || lambda(0) > config_.max_plane_thickness * lambda(1) ||
+      lambda(1) < 0.05 * lambda(2))
+    return;
+  Eigen::Vector3d normal = eig.eigenvectors().col(0);
+  if (normal.dot(sensor_position - point.position) < 0) normal = -normal;
+  point.normal = normal;
+  point.offset = normal.dot(point.position + mean);
+  point.has_plane = true;
+}
+
+void LocalMap::drop_far_voxels(const Eigen::Vector3d& sensor_position) {
+  // Checking every voxel is cheap, rebuilding the index is not: only after
+  // the sensor has moved a voxel's size.
+  if ((sensor_position - last_pruned_at_).norm() < config_.voxel_size) return;
+  last_pruned_at_ = sensor_position;
+  const double max2 = config_.max_distance * config_.max_distance;
+  const auto far = [&](const Voxel& v) {
+    const Eigen::Vector3d centre = (v.coord.cast<double>().array() + 0.5) * config_.voxel_size;
+    return (centre - sensor_position).squaredNorm() > max2;
+  };
+  if (std::none_of(voxels_.begin(), voxels_.end(), far)) return;
+  std::vector<Voxel> kept;
+  kept.reserve(voxels_.size());
+  points_ = 0;
+  for (Voxel& v : voxels_)
+    if (!far(v)) {
+      points_ += v.points.size();
+      kept.push_back(std::move(v));
+    }
+  voxels_ = std::move(kept);
+  index_.clear();
+  for (std::size_t i = 0; i < voxels_.size(); ++i)
+    index_.insert(pack_voxel(voxels_[i].coord), static_cast<std::uint32_t>(i));
+}
+
+bool LocalMap::match(const Eigen::Vector3d& query, double max_distance,
+                     const Eigen::Vector3d& viewpoint, PlaneMatch* match) const {
+  const double radius = std::min(max_distance, config_.voxel_size);
+  const VoxelCoord lo = voxel_of(query - Eigen::Vector3d::Constant(radius), inverse_voxel_);
+  const VoxelCoord hi = voxel_of(query + Eigen::Vector3d::Constant(radius), inverse_voxel_);
+  const MapPoint* best = nullptr;
+  double best2 = radius * radius;
+  const Eigen::Vector3d view = viewpoint - query;
+  for (int x = lo.x(); x <= hi.x(); ++x)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int z = lo.z(); z <= hi.z(); ++z) {
+        const std::uint32_t slot = index_.find(pack_voxel({x, y, z}));
+        if (slot == VoxelIndex::kNone) continue;
+        for (const MapPoint& q : voxels_[slot].points) {
+          if (!q.has_plane) continue;
+          const double d2 = (q.position - query).squaredNorm();
+          if (d2 >= best2 || q.normal.dot(view) <= 0) continue;
+          best2 = d2;
+          best = &q;
+        }
+      }
+  if (!best) return false;
+  match->normal = best->normal;
+  match->offset = best->offset;
+  return true;
+}
+
+}  // namespace munes::odometry

@@ -1,0 +1,86 @@
+#include "munes/odometry/preprocessing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "munes/odometry/voxel_index.hpp"
+
+namespace munes::odometry {
+
+CroppedScan crop_scan(const Scan& scan, const PreprocessingConfig& config) {
+  CroppedScan out;
+  out.points.reserve(scan.points.size());
+  const double min2 = config.min_range * config.min_range;
+  const double max2 = config.max_range * config.max_range;
+  for (const PointXYZIRT& p : scan.points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+        (scan.has_time && !std::isfinite(p.time))) {
+      ++out.non_finite;
+      continue;
+    }
+    const double r2 = double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z;
+    if (r2 < min2 || r2 > max2) {
+      ++out.out_of_range;
+      continue;
+    }
+    out.points.push_back(p);
+  }
+  return out;
+}
+
+Eigen::Isometry3d scale_motion(const Eigen::Isometry3d& motion, double s) {
+  const Eigen::AngleAxisd rotation(motion.linear());
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::AngleAxisd(rotation.angle() * s, rotation.axis()).toRotationMatrix();
+  out.translation() = motion.translation() * s;
+  return out;
+}
+
+std::vector<Eigen::Vector3d> positions(const std::vector<PointXYZIRT>& points) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points.size());
+  for (const PointXYZIRT& p : points) out.emplace_back(p.x, p.y, p.z);
+  return out;
+}
+
+double sweep_duration(const std::vector<PointXYZIRT>& points) {
+  float max_time = 0;
+  for (const PointXYZIRT& p : points) max_time = std::max(max_time, p.time);
+  return max_time;
+}
+
+std::vector<Eigen::Vector3d> deskew(const std::vector<PointXYZIRT>& points,
+                                    const Eigen::Isometry3d& motion, double period,
+                                    double reference_time, int bins) {
+  if (points.empty() || !(period > 0)) return positions(points);
+  const double max_time = sweep_duration(points);
+  if (!(max_time > 0)) return positions(points);
+  std::vector<Eigen::Isometry3d> table(bins + 1);
+  for (int i = 0; i <= bins; ++i)
+    table[i] = scale_motion(motion, (max_time * i / bins - reference_time) / period);
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points.size());
+  const double to_bin = bins / double(max_time);
+  for (const PointXYZIRT& p : points) {
+    const int bin = std::clamp(static_cast<int>(std::lround(p.time * to_bin)), 0, bins);
+    out.push_back(table[bin] * Eigen::Vector3d(p.x, p.y, p.z));
+  }
+  return out;
+}
+
+std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>& points,
+                                              double voxel_size) {
+  VoxelIndex seen;
+  seen.reserve(points.size() / 2);
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points.size() / 2);
+  const double inv = 1.0 / voxel_size;
+  for (const Eigen::Vector3d& p : points) {
+    bool inserted = false;
+    seen.insert(pack_voxel(voxel_of(p, inv)), 0, &inserted);
+    if (inserted) out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace munes::odometry
