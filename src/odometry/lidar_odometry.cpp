@@ -132,8 +132,13 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
   const double voxel = config_.map.voxel_size;
   const std::vector<Eigen::Vector3d> frame =
       voxel_downsample(points, voxel * config_.map_voxel_factor);
-  const std::vector<Eigen::Vector3d> source =
-      voxel_downsample(frame, voxel * config_.registration_voxel_factor);
+  double source_voxel = voxel * config_.registration_voxel_factor;
+  std::vector<Eigen::Vector3d> source = voxel_downsample(frame, source_voxel);
+  while (source.size() < config_.min_registration_points &&
+         source_voxel > voxel * config_.map_voxel_factor / 4) {
+    source_voxel /= 2;
+    source = voxel_downsample(points, source_voxel);
+  }
   step.times.downsample = ms_since(t);
   step.map_points = frame.size();
   step.registration_points = source.size();
@@ -142,13 +147,16 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
   Eigen::Isometry3d pose = predicted;
   if (!first && !map_.empty()) {
     const double sigma = threshold_.sigma();
-    const RegistrationResult reg =
-        register_scan(source, map_, predicted, 3.0 * sigma, sigma / 3.0, config_.registration);
+    const RegistrationResult reg = register_scan(
+        source, map_, predicted, std::min(3.0 * sigma, config_.max_correspondence_distance),
+        std::max(sigma / 3.0, config_.min_kernel_scale), config_.registration);
     step.quality = quality_of(reg);
     if (reg.failed) {
+      // Nothing to register to: stand still rather than extrapolate.
       ++summary_.failed;
       warn_once("failed", "registration found too few correspondences (first at scan " +
-                              std::to_string(scan.stamp) + "); using the motion prediction");
+                              std::to_string(scan.stamp) + "); holding the last pose");
+      pose = pose_;
     } else {
       pose = reg.pose;
       threshold_.add_deviation(predicted.inverse() * pose);

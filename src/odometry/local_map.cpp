@@ -69,8 +69,16 @@ void LocalMap::fit_planes(const std::vector<std::uint32_t>& touched,
 }
 
 void LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position) const {
-  const double r2 = config_.normal_radius * config_.normal_radius;
-  const int reach = static_cast<int>(std::ceil(config_.normal_radius * inverse_voxel_));
+  // A small neighbourhood keeps planes next to corners (a lift car is all
+  // corners); a twice larger one catches sparse floors between rings.
+  if (!fit_plane(point, sensor_position, config_.normal_radius, 1.0))
+    fit_plane(point, sensor_position, 2 * config_.normal_radius, 1.0);
+}
+
+bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position, double radius,
+                         double strictness) const {
+  const double r2 = radius * radius;
+  const int reach = static_cast<int>(std::ceil(radius * inverse_voxel_));
   const VoxelCoord c = voxel_of(point.position, inverse_voxel_);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
@@ -88,21 +96,22 @@ void LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
           ++n;
         }
       }
-  if (n < config_.min_normal_neighbors) return;
+  if (n < config_.min_normal_neighbors) return false;
   const Eigen::Vector3d mean = sum / n;
   const Eigen::Matrix3d covariance = outer / n - mean * mean.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
   eig.computeDirect(covariance);
   const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
   // A plane: thin across, spread in two directions (not a line of one ring).
-  if (!(lambda(1) > 0) || lambda(0) > config_.max_plane_thickness * lambda(1) ||
-      lambda(1) < 0.05 * lambda(2))
-    return;
+  if (!(lambda(1) > 0) || lambda(0) > strictness * config_.max_plane_thickness * lambda(1) ||
+      lambda(0) > config_.max_plane_rms * config_.max_plane_rms || lambda(1) < 0.05 * lambda(2))
+    return false;
   Eigen::Vector3d normal = eig.eigenvectors().col(0);
   if (normal.dot(sensor_position - point.position) < 0) normal = -normal;
   point.normal = normal;
   point.offset = normal.dot(point.position + mean);
   point.has_plane = true;
+  return true;
 }
 
 void LocalMap::drop_far_voxels(const Eigen::Vector3d& sensor_position) {

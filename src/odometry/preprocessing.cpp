@@ -55,9 +55,12 @@ std::vector<Eigen::Vector3d> deskew(const std::vector<PointXYZIRT>& points,
   if (points.empty() || !(period > 0)) return positions(points);
   const double max_time = sweep_duration(points);
   if (!(max_time > 0)) return positions(points);
+  // Pose at t relative to the pose at the reference time, both on the same
+  // constant-velocity path from the scan start.
+  const Eigen::Isometry3d from_reference = scale_motion(motion, reference_time / period).inverse();
   std::vector<Eigen::Isometry3d> table(bins + 1);
   for (int i = 0; i <= bins; ++i)
-    table[i] = scale_motion(motion, (max_time * i / bins - reference_time) / period);
+    table[i] = from_reference * scale_motion(motion, max_time * i / bins / period);
   std::vector<Eigen::Vector3d> out;
   out.reserve(points.size());
   const double to_bin = bins / double(max_time);

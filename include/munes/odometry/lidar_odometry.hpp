@@ -25,6 +25,15 @@ struct OdometryConfig {
   /// the map gets the finer one, registration uses the coarser one.
   double map_voxel_factor = 0.3;
   double registration_voxel_factor = 0.6;
+  /// In a small space (a lift car) the registration grid is halved until at
+  /// least this many points remain (or it reaches the map grid / 4).
+  std::size_t min_registration_points = 800;
+  /// Floor of the Geman-McClure scale (KISS-ICP uses sigma / 3): below the
+  /// range noise the kernel would throw away good matches [m].
+  double min_kernel_scale = 0.05;
+  /// Cap of the adaptive 3 sigma correspondence distance [m] (the map voxel
+  /// caps the search too). 0.25 m lost track on stairs.
+  double max_correspondence_distance = 1.0;
   bool deskew = true;
   /// Where the geometry does not constrain vertical motion (inside a closed
   /// lift car) the prediction keeps the altitude instead of extrapolating a

@@ -16,9 +16,10 @@ struct LocalMapConfig {
   int max_points_per_voxel = 20;   ///< KISS-ICP's default
   double min_point_spacing = 0.1;  ///< within a voxel [m]: spreads its points
   double max_distance = 30.0;      ///< voxels further from the sensor are dropped [m]
-  double normal_radius = 0.5;      ///< neighbourhood of a plane fit [m]
+  double normal_radius = 0.3;      ///< neighbourhood of a plane fit [m]
   int min_normal_neighbors = 6;
   double max_plane_thickness = 0.05;  ///< smallest / middle eigenvalue ratio of a plane
+  double max_plane_rms = 0.06;        ///< [m] spread across a plane (3 cm range noise)
 };
 
 /// A map point and the plane n . x = offset through its neighbourhood; the
@@ -66,6 +67,8 @@ class LocalMap {
   void fit_planes(const std::vector<std::uint32_t>& touched,
                   const Eigen::Vector3d& sensor_position);
   void fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position) const;
+  bool fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position, double radius,
+                 double strictness) const;
   void drop_far_voxels(const Eigen::Vector3d& sensor_position);
 
   LocalMapConfig config_;

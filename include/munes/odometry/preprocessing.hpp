@@ -25,9 +25,9 @@ CroppedScan crop_scan(const Scan& scan, const PreprocessingConfig& config);
 /// Moves every point from the sensor frame at its own firing time to the
 /// frame at `reference_time` (seconds after the scan start), assuming
 /// constant velocity: `motion` is the sensor's motion over `period` seconds.
-/// A point at time t is mapped by the fraction (t - reference_time) / period
-/// of it (rotation angle and translation scaled). Times are looked up in a
-/// table of `bins` poses, which keeps the cost one matrix product a point.
+/// The path is M(s) = fraction s of `motion` (rotation angle and translation
+/// scaled); a point at time t is mapped by M(ref / period)^-1 M(t / period). Times are looked up in
+/// a table of `bins` poses, which keeps the cost one matrix product a point.
 ///
 /// Why the middle of the sweep is the better reference: an error e in the
 /// velocity shifts points deskewed to the start by e/2 on average, the

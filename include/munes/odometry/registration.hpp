@@ -16,8 +16,10 @@ struct RegistrationConfig {
   double convergence_translation = 5e-4;  ///< [m] stop when a search round moves less
   double convergence_rotation = 5e-5;     ///< [rad]
   /// Normalised eigenvalue below which a direction counts as unconstrained.
-  /// A room gives about 0.1..0.5 in every direction; a bare corridor below
-  /// 0.001 along it.
+  /// Measured: rooms of building1 give >= 0.006 (roll and pitch: the floor
+  /// is seen only beyond 2.8 m); a bare corridor cropped at 15 m about 0.0002
+  /// along its axis, but 0.0065 with 60 m: plane fits of the sparse far rings
+  /// tilt a little and pretend to constrain it (a known weakness).
   double degeneracy_threshold = 0.002;
   std::size_t min_correspondences = 30;
 };
