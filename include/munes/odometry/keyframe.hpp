@@ -32,7 +32,8 @@ struct Keyframe {
   std::size_t index = 0;  ///< scan number in the run (0-based, accepted scans)
   double stamp = 0;       ///< scan header stamp [s]
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< sensor in the odometry frame
-  /// Deskewed, range-cropped points in the sensor frame at `stamp`, with
+  /// Deskewed, range-cropped points in the sensor frame at `stamp` (scan.stamp
+  /// is `stamp` too), with
   /// intensity, ring and time kept.
   Scan scan;
   RegistrationQuality quality;
