@@ -12,12 +12,13 @@ static void BM_Vlp16Scan(benchmark::State& state) {
   const BuildingGeometry geo = build_geometry(spec);
   RayCaster rc(geo.solids);
   Vlp16Config cfg;
-  const Eigen::Isometry3d T = Eigen::Translation3d(12.3, 8.0, spec.floor_z(1) + 0.75) *
-                              Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d T =
+      Eigen::Translation3d(12.3, 8.0, spec.floor_z(1) + 0.75) * Eigen::Isometry3d::Identity();
   std::uint64_t seed = 0;
   std::size_t points = 0;
   for (auto _ : state) {
-    Scan s = simulate_vlp16_scan(rc, cfg, 0.0, [&](double) { return T; }, nullptr, ++seed);
+    Scan s = simulate_vlp16_scan(
+        rc, cfg, 0.0, [&](double) { return T; }, nullptr, ++seed);
     points = s.points.size();
     benchmark::DoNotOptimize(s.points.data());
   }

@@ -41,7 +41,8 @@ TEST(Bag, WriteThenReadKeepsEveryField) {
   const std::string path = (dir / "run.bag").string();
   {
     io::BagWriter w(path);
-    for (int k = 0; k < 3; ++k) w.write_scan("/velodyne_points", make_scan(100.0 + 0.1 * k, 50 + k));
+    for (int k = 0; k < 3; ++k)
+      w.write_scan("/velodyne_points", make_scan(100.0 + 0.1 * k, 50 + k));
     for (int k = 0; k < 10; ++k)
       w.write_pressure("/pressure", {100.0 + 0.02 * k, 101325.0 + k, 6.25});
     w.close();
@@ -116,7 +117,8 @@ TEST(Bag, TruncatedFileIsInputError) {
   EXPECT_THROW(
       {
         io::read_bag_info(path);
-        io::read_bag(path, {}, [](const Scan&) {}, nullptr);
+        io::read_bag(
+            path, {}, [](const Scan&) {}, nullptr);
       },
       InputError);
   // Not a bag at all.

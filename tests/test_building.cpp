@@ -63,8 +63,9 @@ TEST(Building, InvalidSpecNamesTheField) {
   EXPECT_NE(error_of("name: t\nfloors: {count: 2, height: -3}\nfootprint: [0,0,20,10]\n")
                 .find("'floors.height'"),
             std::string::npos);
-  EXPECT_NE(error_of(base + "spaces:\n  - {kind: room, rect: [0, 0, 30, 5]}\n").find("'spaces[0].rect'"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(base + "spaces:\n  - {kind: room, rect: [0, 0, 30, 5]}\n").find("'spaces[0].rect'"),
+      std::string::npos);
   EXPECT_NE(error_of(base + "walls:\n  - {from: [1, 1], to: [5, 4]}\n").find("'walls[0]'"),
             std::string::npos);
   EXPECT_NE(error_of(base + "elevators:\n  - {center: [5, 5], floors: [0, 7]}\n")

@@ -1,12 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
 #include "munes/baro/elevator_ride.hpp"
 #include "munes/io/pcd.hpp"
 #include "munes/sim/simulate.hpp"
 #include "support/run_cli.hpp"
-
-#include <filesystem>
-#include <nlohmann/json.hpp>
 
 using namespace munes;
 
@@ -78,8 +78,10 @@ TEST(ElevatorRide, SimulatedRideIsFoundAndCoversTheCarMotion) {
 TEST(ElevatorRide, BaroCommandUsesTheScansOfABag) {
   const std::string out = (std::filesystem::temp_directory_path() / "munes_baro_lidar").string();
   std::filesystem::remove_all(out);
-  auto r = munes::test::run_cli("simulate --scenario tour --building building1 --seed 3 "
-                                "--azimuth-step 2 -q --out " + out);
+  auto r = munes::test::run_cli(
+      "simulate --scenario tour --building building1 --seed 3 "
+      "--azimuth-step 2 -q --out " +
+      out);
   ASSERT_EQ(r.code, 0) << r.out;
   r = munes::test::run_cli("baro --bag " + out + "/run.bag --start-floor 1 --json");
   ASSERT_EQ(r.code, 0) << r.out;

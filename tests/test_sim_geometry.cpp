@@ -116,9 +116,9 @@ TEST(Vlp16, RingAzimuthAndTimeLayout) {
     const Eigen::Vector3d w = T * Eigen::Vector3d(p.x, p.y, p.z);
     EXPECT_LT(distance_to_room_surface(w), 1e-3);
   }
-  EXPECT_EQ(vlp16_ring(0), 0);   // -15 deg
-  EXPECT_EQ(vlp16_ring(1), 8);   // +1 deg
-  EXPECT_EQ(vlp16_ring(15), 15); // +15 deg
+  EXPECT_EQ(vlp16_ring(0), 0);    // -15 deg
+  EXPECT_EQ(vlp16_ring(1), 8);    // +1 deg
+  EXPECT_EQ(vlp16_ring(15), 15);  // +15 deg
   Vlp16Config full;
   EXPECT_EQ(vlp16_sequences(full) * 16, 28800);
 }

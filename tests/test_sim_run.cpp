@@ -71,10 +71,11 @@ TEST_P(GroundTruth, TransitionsChangeAltitudeByStoreysAndNoWallIsCrossed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, GroundTruth,
-                         ::testing::Values(Case{"building1", "stairs"}, Case{"building1", "elevator"},
-                                           Case{"building1", "same-floor"}, Case{"building1", "tour"},
-                                           Case{"tower5", "elevator"}, Case{"campus", "stairs"},
-                                           Case{"campus", "elevator"}),
+                         ::testing::Values(Case{"building1", "stairs"},
+                                           Case{"building1", "elevator"},
+                                           Case{"building1", "same-floor"},
+                                           Case{"building1", "tour"}, Case{"tower5", "elevator"},
+                                           Case{"campus", "stairs"}, Case{"campus", "elevator"}),
                          [](const ::testing::TestParamInfo<Case>& i) {
                            std::string n = std::string(i.param.building) + "_" + i.param.scenario;
                            std::replace(n.begin(), n.end(), '-', '_');
@@ -157,7 +158,11 @@ TEST(SimulateCli, WritesBagGroundTruthSegmentsAndSpec) {
   fs::remove_all(out);
   std::string text;
   ASSERT_EQ(run("simulate --scenario elevator --building building1 --seed 4 --duration 40 "
-                "--azimuth-step 2 -q --out " + out.string(), &text), 0) << text;
+                "--azimuth-step 2 -q --out " +
+                    out.string(),
+                &text),
+            0)
+      << text;
   for (const char* f : {"run.bag", "groundtruth.tum", "segments.json", "building.yaml"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const io::BagInfo info = io::read_bag_info((out / "run.bag").string());
@@ -178,7 +183,9 @@ TEST(SimulateCli, WritesBagGroundTruthSegmentsAndSpec) {
   // The spec it wrote reads back.
   std::string spec_text;
   ASSERT_EQ(run("simulate --scenario same-floor --building " + (out / "building.yaml").string() +
-                " --duration 2 --azimuth-step 4 -q --out " + (out / "again").string(), &spec_text), 0)
+                    " --duration 2 --azimuth-step 4 -q --out " + (out / "again").string(),
+                &spec_text),
+            0)
       << spec_text;
   ASSERT_EQ(run("bag info " + (out / "run.bag").string(), &text), 0);
   EXPECT_NE(text.find("sensor_msgs/PointCloud2"), std::string::npos);
@@ -187,7 +194,9 @@ TEST(SimulateCli, WritesBagGroundTruthSegmentsAndSpec) {
 TEST(SimulateCli, BadInputGetsOneLineAndNonZeroExit) {
   std::string text;
   EXPECT_EQ(run("simulate --building castle --out /tmp/munes_x", &text), 2);
-  EXPECT_NE(text.find("unknown building preset 'castle' (presets: building1, tower5, campus"), std::string::npos) << text;
+  EXPECT_NE(text.find("unknown building preset 'castle' (presets: building1, tower5, campus"),
+            std::string::npos)
+      << text;
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
   EXPECT_EQ(run("simulate --scenario dance --out /tmp/munes_x", &text), 2);
   EXPECT_NE(text.find("unknown scenario 'dance'"), std::string::npos) << text;

@@ -55,7 +55,8 @@ bool ElevatorRideDetector::add(double stamp, double msd) {
 }
 
 void ElevatorRideDetector::finish() {
-  if (inside_) intervals_.push_back({start_, above_since_ >= 0 ? above_since_ : last_, n_ ? sum_ / n_ : 0});
+  if (inside_)
+    intervals_.push_back({start_, above_since_ >= 0 ? above_since_ : last_, n_ ? sum_ / n_ : 0});
   inside_ = candidate_ = false;
 }
 

@@ -50,7 +50,8 @@ std::vector<std::pair<double, double>> level_samples(const std::vector<AltitudeS
     if (d >= guard && d <= guard + p.level_window_s)
       pts.push_back({altitudes[i].stamp, altitudes[i].altitude_m});
   }
-  if (pts.empty()) pts.push_back({t_edge, near_end ? altitudes[last].altitude_m : altitudes[first].altitude_m});
+  if (pts.empty())
+    pts.push_back({t_edge, near_end ? altitudes[last].altitude_m : altitudes[first].altitude_m});
   return pts;
 }
 
@@ -108,7 +109,7 @@ std::pair<double, double> levels_at(const std::vector<std::pair<double, double>>
 // those two plateaus extrapolated to the middle of the change.
 struct Movement {
   Span span;
-  Span main;  // the part with the largest altitude change: tells the kind
+  Span main;                      // the part with the largest altitude change: tells the kind
   double t_start = 0, t_end = 0;  // last still sample before, first still sample after
   double z_before = 0, z_after = 0;
 };
@@ -120,7 +121,8 @@ std::vector<Movement> measure(const std::vector<AltitudeSample>& altitudes,
   // Plateau k lies before span k; plateau spans.size() after the last span.
   auto plateau = [&](std::size_t k) -> std::pair<std::size_t, std::size_t> {
     const std::size_t first = k == 0 ? 0 : spans[k - 1].last + 1;
-    const std::size_t last = k < spans.size() ? (spans[k].first == 0 ? 0 : spans[k].first - 1) : n - 1;
+    const std::size_t last =
+        k < spans.size() ? (spans[k].first == 0 ? 0 : spans[k].first - 1) : n - 1;
     return {first, last};
   };
   auto long_enough = [&](std::size_t k) {
@@ -158,9 +160,8 @@ std::vector<Movement> measure(const std::vector<AltitudeSample>& altitudes,
     // took for movement) so they can be as long as level_window_s.
     auto wiggle = [&](std::size_t q) {  // a lone small span, not part of a floor change
       const auto [g0, g1] = groups[group_of[q]];
-      return g0 == g1 &&
-             std::abs(altitudes[spans[q].last].altitude_m - altitudes[spans[q].first].altitude_m) <
-                 p.wiggle_m;
+      return g0 == g1 && std::abs(altitudes[spans[q].last].altitude_m -
+                                  altitudes[spans[q].first].altitude_m) < p.wiggle_m;
     };
     std::size_t wb_first = b_first;
     for (std::size_t q = k; q-- > 0 && wiggle(q) &&

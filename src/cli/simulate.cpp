@@ -1,3 +1,5 @@
+#include "munes/sim/simulate.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -7,12 +9,11 @@
 
 #include "commands.hpp"
 #include "munes/core/error.hpp"
+#include "munes/io/atomic_file.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/map_folder.hpp"
-#include "munes/io/atomic_file.hpp"
 #include "munes/io/output_folder.hpp"
 #include "munes/io/tum.hpp"
-#include "munes/sim/simulate.hpp"
 #include "munes/sim/true_map.hpp"
 
 namespace munes::cli {
@@ -33,7 +34,8 @@ sim::SimulationConfig to_config(const SimulateOptions& o) {
     throw InputError("--azimuth-step must be between 0.1 and 10 degrees");
   if (!(o.lidar_rate_hz >= 5 && o.lidar_rate_hz <= 20))
     throw InputError("--lidar-rate must be between 5 and 20 Hz (the VLP-16's range)");
-  if (!(o.baro_rate_hz > 0 && o.baro_rate_hz <= 200)) throw InputError("--baro-rate must be in (0, 200] Hz");
+  if (!(o.baro_rate_hz > 0 && o.baro_rate_hz <= 200))
+    throw InputError("--baro-rate must be in (0, 200] Hz");
   if (!(o.baro_noise_pa >= 0)) throw InputError("--baro-noise must not be negative");
   if (!(o.range_noise_m >= 0)) throw InputError("--range-noise must not be negative");
   c.lidar.azimuth_step_deg = o.azimuth_step_deg;
@@ -134,8 +136,9 @@ int run_demo(const DemoOptions& d) {
   o.building = "building1";
   o.seed = 1;
   o.out = d.out;
-  std::printf("munes demo: simulating the paper's building 1 (two floors 3.64 m apart), a tour by\n"
-              "stairs and elevator with a VLP-16 and a barometer, written as a ROS1 bag.\n\n");
+  std::printf(
+      "munes demo: simulating the paper's building 1 (two floors 3.64 m apart), a tour by\n"
+      "stairs and elevator with a VLP-16 and a barometer, written as a ROS1 bag.\n\n");
   const Summary s = simulate_to_folder(o);
   print_summary(o, s);
   std::printf("\nInspect it with: build/bin/munes bag info %s/run.bag\n", d.out.c_str());

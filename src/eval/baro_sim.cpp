@@ -40,13 +40,14 @@ MeanStd mean_std(const std::vector<double>& per_trial) {
 }
 
 Trial run_trial(const sim::BuildingSpec& spec, const sim::BuildingGeometry& geo,
-                const std::string& scenario, std::uint64_t seed, baro::FloorMethod method, bool clean) {
+                const std::string& scenario, std::uint64_t seed, baro::FloorMethod method,
+                bool clean) {
   const sim::Motion m = sim::plan_scenario(spec, geo, scenario, seed);
   const Eigen::Isometry3d mount = sim::SimulationConfig{}.mount;
   sim::BarometerConfig bc;
   bc.clean = clean;
-  const auto samples = sim::simulate_barometer(bc, sim::barometer_input(spec, geo, m, mount), 0,
-                                               m.duration, seed);
+  const auto samples =
+      sim::simulate_barometer(bc, sim::barometer_input(spec, geo, m, mount), 0, m.duration, seed);
   baro::BaroOptions opt;
   opt.method = method;
   const int start_floor = m.segments.front().floor;
@@ -57,7 +58,8 @@ Trial run_trial(const sim::BuildingSpec& spec, const sim::BuildingGeometry& geo,
   const double z0 = spec.floor_z(start_floor);
   auto true_floor_at = [&](double time) -> std::optional<int> {
     for (const auto& s : m.segments)
-      if (time >= s.t_start && time <= s.t_end) return s.kind == "floor" ? std::optional<int>(s.floor) : std::nullopt;
+      if (time >= s.t_start && time <= s.t_end)
+        return s.kind == "floor" ? std::optional<int>(s.floor) : std::nullopt;
     return std::nullopt;
   };
   for (size_t i = 0; i < r.altitudes.size(); ++i) {
@@ -76,7 +78,8 @@ Trial run_trial(const sim::BuildingSpec& spec, const sim::BuildingGeometry& geo,
     for (size_t k = 0; k < r.track.transitions.size(); ++k) {
       const auto& d = r.track.transitions[k];
       const bool overlaps = d.t_start <= s.t_end + 5.0 && d.t_end >= s.t_start - 5.0;
-      if (used[k] || !overlaps || d.from_floor != s.from_floor || d.to_floor != s.to_floor) continue;
+      if (used[k] || !overlaps || d.from_floor != s.from_floor || d.to_floor != s.to_floor)
+        continue;
       used[k] = true;
       ++t.matched;
       const bool elevator = d.kind == baro::TransitionKind::kElevator;
@@ -151,7 +154,8 @@ std::string baro_sim_text(const std::vector<BaroSimRow>& rows) {
   for (const BaroSimRow& r : rows) {
     char td[32];
     std::snprintf(td, sizeof td, "%d/%d", r.true_transitions, r.detected);
-    std::snprintf(line, sizeof line, "%-10s %-11s %-9s %6d %7.1f%% %9s %6.3f %6.3f %6d %6d %17s %17s %15s\n",
+    std::snprintf(line, sizeof line,
+                  "%-10s %-11s %-9s %6d %7.1f%% %9s %6.3f %6.3f %6d %6d %17s %17s %15s\n",
                   r.building.c_str(), r.scenario.c_str(), r.method.c_str(), r.trials,
                   100 * r.label_accuracy, td, r.precision(), r.recall(), r.kind_correct,
                   r.false_floor_changes, ms(r.dz_error_stairs).c_str(),
@@ -159,21 +163,32 @@ std::string baro_sim_text(const std::vector<BaroSimRow>& rows) {
     out << line;
   }
   out << "labels: share of samples on a floor given the true floor; true/det: transitions in the\n"
-         "ground truth / found; kind: matched transitions of the right kind; false: found transitions\n"
-         "matching none; dz: |dz_est - dz_true| per transition, mean (std) over trials; plateau z:\n"
+         "ground truth / found; kind: matched transitions of the right kind; false: found "
+         "transitions\n"
+         "matching none; dz: |dz_est - dz_true| per transition, mean (std) over trials; plateau "
+         "z:\n"
          "raw Eq. 1 altitude error on floors, mean (std) over trials.\n";
   return out.str();
 }
 
 std::string baro_sim_json(const std::vector<BaroSimRow>& rows) {
   nlohmann::json j = nlohmann::json::array();
-  auto ms = [](const MeanStd& m) { return nlohmann::json{{"mean", m.mean}, {"std", m.stddev}, {"n", m.n}}; };
+  auto ms = [](const MeanStd& m) {
+    return nlohmann::json{{"mean", m.mean}, {"std", m.stddev}, {"n", m.n}};
+  };
   for (const BaroSimRow& r : rows)
-    j.push_back({{"building", r.building}, {"scenario", r.scenario}, {"method", r.method},
-                 {"trials", r.trials}, {"label_accuracy", r.label_accuracy},
-                 {"true_transitions", r.true_transitions}, {"detected", r.detected},
-                 {"matched", r.matched}, {"precision", r.precision()}, {"recall", r.recall()},
-                 {"kind_correct", r.kind_correct}, {"false_floor_changes", r.false_floor_changes},
+    j.push_back({{"building", r.building},
+                 {"scenario", r.scenario},
+                 {"method", r.method},
+                 {"trials", r.trials},
+                 {"label_accuracy", r.label_accuracy},
+                 {"true_transitions", r.true_transitions},
+                 {"detected", r.detected},
+                 {"matched", r.matched},
+                 {"precision", r.precision()},
+                 {"recall", r.recall()},
+                 {"kind_correct", r.kind_correct},
+                 {"false_floor_changes", r.false_floor_changes},
                  {"final_floor_correct", r.final_floor_correct},
                  {"dz_error_stairs_m", ms(r.dz_error_stairs)},
                  {"dz_error_elevator_m", ms(r.dz_error_elevator)},

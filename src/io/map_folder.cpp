@@ -18,7 +18,8 @@ namespace {
 
 void write_points(const std::string& path, const std::vector<MapPoint>& pts) {
   PcdCloud c;
-  const auto fx = c.add_field("x", 'F', 4), fy = c.add_field("y", 'F', 4), fz = c.add_field("z", 'F', 4);
+  const auto fx = c.add_field("x", 'F', 4), fy = c.add_field("y", 'F', 4),
+             fz = c.add_field("z", 'F', 4);
   const auto fi = c.add_field("intensity", 'F', 4);
   const auto fr = c.add_field("ring", 'U', 2);
   const auto ff = c.add_field("floor", 'I', 4);
@@ -63,7 +64,8 @@ json read_json(const std::string& path) {
   try {
     return json::parse(in);
   } catch (const json::exception& e) {
-    throw InputError("map folder: '" + path + "' is not valid JSON (" + std::string(e.what()) + ")");
+    throw InputError("map folder: '" + path + "' is not valid JSON (" + std::string(e.what()) +
+                     ")");
   }
 }
 
@@ -76,12 +78,20 @@ void write_map_folder(const std::string& dir, const MapFolder& m) {
   write_tum(dir + "/trajectory.tum", m.trajectory);
   json tr = json::array();
   for (const auto& t : m.transitions)
-    tr.push_back({{"t_start", t.t_start}, {"t_end", t.t_end}, {"from_floor", t.from_floor},
-                  {"to_floor", t.to_floor}, {"dz_m", t.dz_m}, {"kind", t.kind}});
+    tr.push_back({{"t_start", t.t_start},
+                  {"t_end", t.t_end},
+                  {"from_floor", t.from_floor},
+                  {"to_floor", t.to_floor},
+                  {"dz_m", t.dz_m},
+                  {"kind", t.kind}});
   write_json(dir + "/transitions.json", tr);
   json el = json::array();
   for (const auto& e : m.elevators)
-    el.push_back({{"id", e.id}, {"x", e.x}, {"y", e.y}, {"z_min", e.z_min}, {"z_max", e.z_max},
+    el.push_back({{"id", e.id},
+                  {"x", e.x},
+                  {"y", e.y},
+                  {"z_min", e.z_min},
+                  {"z_max", e.z_max},
                   {"floors_served", e.floors_served}});
   write_json(dir + "/elevators.json", el);
   json fl = json::array();
@@ -105,12 +115,14 @@ MapFolder read_map_folder(const std::string& dir) {
     for (const auto& e : read_json(dir + "/elevators.json"))
       m.elevators.push_back({e.at("id").get<std::string>(), e.at("x").get<double>(),
                              e.at("y").get<double>(), e.at("z_min").get<double>(),
-                             e.at("z_max").get<double>(), e.at("floors_served").get<std::vector<int>>()});
+                             e.at("z_max").get<double>(),
+                             e.at("floors_served").get<std::vector<int>>()});
     if (fs::exists(dir + "/floors.json"))
       for (const auto& f : read_json(dir + "/floors.json"))
         m.floors.push_back({f.at("index").get<int>(), f.at("altitude_m").get<double>()});
   } catch (const json::exception& e) {
-    throw InputError(where + "a record lacks a field or has the wrong type (" + std::string(e.what()) + ")");
+    throw InputError(where + "a record lacks a field or has the wrong type (" +
+                     std::string(e.what()) + ")");
   }
   return m;
 }

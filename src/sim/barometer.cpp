@@ -41,9 +41,14 @@ std::vector<PressureSample> simulate_barometer(const BarometerConfig& c, const B
                                        std::sin(wander_phase));
       double target = 0;
       switch (in.zone_at ? in.zone_at(t) : PressureZone::Open) {
-        case PressureZone::Stairwell: target = stair_offset; break;
-        case PressureZone::Elevator: target = stack * (z - in.shaft_neutral_z); break;
-        case PressureZone::Open: break;
+        case PressureZone::Stairwell:
+          target = stair_offset;
+          break;
+        case PressureZone::Elevator:
+          target = stack * (z - in.shaft_neutral_z);
+          break;
+        case PressureZone::Open:
+          break;
       }
       const double a = std::exp(-dt / c.zone_time_constant_s);
       zone_offset = a * zone_offset + (1 - a) * target;
@@ -57,7 +62,8 @@ std::vector<PressureSample> simulate_barometer(const BarometerConfig& c, const B
     correlated = ar * correlated + std::sqrt(1 - ar * ar) * c.correlated_sigma_pa * gauss(rng);
     p += correlated + c.white_sigma_pa * gauss(rng);
     if (c.quantization_pa > 0) p = std::round(p / c.quantization_pa) * c.quantization_pa;
-    const double sigma2 = c.white_sigma_pa * c.white_sigma_pa + c.correlated_sigma_pa * c.correlated_sigma_pa;
+    const double sigma2 =
+        c.white_sigma_pa * c.white_sigma_pa + c.correlated_sigma_pa * c.correlated_sigma_pa;
     out.push_back({t, p, sigma2});
   }
   return out;

@@ -125,7 +125,8 @@ BuildingSpec parse_building_yaml(const std::string& text, const std::string& sou
   BuildingSpec b;
   b.name = r.text(root, "name", "", b.name);
   const YAML::Node floors = root["floors"];
-  if (!floors || !floors.IsMap()) r.fail("floors", "is required: {count, height, lowest, slab_thickness}");
+  if (!floors || !floors.IsMap())
+    r.fail("floors", "is required: {count, height, lowest, slab_thickness}");
   if (!floors["count"]) r.fail("floors.count", "is required");
   b.floor_count = r.integer(floors["count"], "floors.count");
   if (b.floor_count < 1 || b.floor_count > 200) r.fail("floors.count", "must be between 1 and 200");
@@ -217,7 +218,8 @@ BuildingSpec parse_building_yaml(const std::string& text, const std::string& sou
         const Eigen::Vector2d c = r.point(car, p + ".car");
         e.car_width = c.x();
         e.car_depth = c.y();
-        if (!(e.car_width > 0.5) || !(e.car_depth > 0.5)) r.fail(p + ".car", "must be at least 0.5 m each way");
+        if (!(e.car_width > 0.5) || !(e.car_depth > 0.5))
+          r.fail(p + ".car", "must be at least 0.5 m each way");
       }
       e.door = side_name(r.text(n[i], "door", p, e.door), r, p + ".door");
       e.door_width = r.positive(n[i], "door_width", p, e.door_width);
@@ -225,13 +227,15 @@ BuildingSpec parse_building_yaml(const std::string& text, const std::string& sou
       e.acceleration = r.positive(n[i], "acceleration", p, e.acceleration);
       e.door_time = r.positive(n[i], "door_time", p, e.door_time);
       e.floors = r.floors(n[i], p);
-      e.initial_floor = n[i]["initial_floor"] ? r.integer(n[i]["initial_floor"], p + ".initial_floor")
-                                              : std::numeric_limits<int>::min();
+      e.initial_floor = n[i]["initial_floor"]
+                            ? r.integer(n[i]["initial_floor"], p + ".initial_floor")
+                            : std::numeric_limits<int>::min();
       b.elevators.push_back(e);
     }
   }
   for (auto& e : b.elevators)
-    if (e.initial_floor == std::numeric_limits<int>::min()) e.initial_floor = b.expand(e.floors).front();
+    if (e.initial_floor == std::numeric_limits<int>::min())
+      e.initial_floor = b.expand(e.floors).front();
   validate(b);
   return b;
 }
@@ -250,8 +254,10 @@ void validate(const BuildingSpec& b) {
     if (x.x0 < f.x0 - 1e-9 || x.y0 < f.y0 - 1e-9 || x.x1 > f.x1 + 1e-9 || x.y1 > f.y1 + 1e-9)
       r.fail(path, "lies outside the footprint");
   };
-  if (b.slab_thickness >= b.floor_height / 2) r.fail("floors.slab_thickness", "must be less than half the floor height");
-  if (b.floor_height < 2.5) r.fail("floors.height", "must be at least 2.5 m (doors are 2.1 m high)");
+  if (b.slab_thickness >= b.floor_height / 2)
+    r.fail("floors.slab_thickness", "must be less than half the floor height");
+  if (b.floor_height < 2.5)
+    r.fail("floors.height", "must be at least 2.5 m (doors are 2.1 m high)");
   for (size_t i = 0; i < b.spaces.size(); ++i) {
     const std::string p = "spaces[" + std::to_string(i) + "]";
     inside(b.spaces[i].rect, p + ".rect");

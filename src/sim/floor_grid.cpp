@@ -111,7 +111,8 @@ std::optional<std::vector<Eigen::Vector2d>> FloorGrid::plan(const Eigen::Vector2
       if (ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_) continue;
       const int nb = index(ni, nj);
       if (occupied_[nb]) continue;
-      if (k >= 4 && (occupied_[index(ci + dx[k], cj)] || occupied_[index(ci, cj + dy[k])])) continue;
+      if (k >= 4 && (occupied_[index(ci + dx[k], cj)] || occupied_[index(ci, cj + dy[k])]))
+        continue;
       const float c = cost[cur] + (k < 4 ? 1.0f : 1.41421356f);
       if (c < cost[nb]) {
         cost[nb] = c;

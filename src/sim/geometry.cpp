@@ -33,11 +33,13 @@ std::vector<Rect> subtract(const Rect& outer, const std::vector<Rect>& holes) {
     std::optional<Rect> run;
     for (size_t i = 0; i + 1 < xs.size(); ++i) {
       const Eigen::Vector2d c{(xs[i] + xs[i + 1]) / 2, (ys[j] + ys[j + 1]) / 2};
-      const bool in_hole = std::any_of(holes.begin(), holes.end(),
-                                       [&](const Rect& h) { return h.contains(c); });
+      const bool in_hole =
+          std::any_of(holes.begin(), holes.end(), [&](const Rect& h) { return h.contains(c); });
       if (!in_hole) {
-        if (run) run->x1 = xs[i + 1];
-        else run = Rect{xs[i], ys[j], xs[i + 1], ys[j + 1]};
+        if (run)
+          run->x1 = xs[i + 1];
+        else
+          run = Rect{xs[i], ys[j], xs[i + 1], ys[j + 1]};
       } else if (run) {
         out.push_back(*run);
         run.reset();
@@ -104,7 +106,8 @@ StairwellLayout layout_stairwell(const BuildingSpec& spec, const StairwellSpec& 
   L.length = std::abs(L.u.x()) > 0 ? r.width() : r.depth();
   L.width = std::abs(L.u.x()) > 0 ? r.depth() : r.width();
   L.flight_width = (L.width - L.gap) / 2;
-  L.risers_per_flight = std::max(2, static_cast<int>(std::lround(spec.floor_height / (2 * s.rise))));
+  L.risers_per_flight =
+      std::max(2, static_cast<int>(std::lround(spec.floor_height / (2 * s.rise))));
   L.rise = spec.floor_height / (2 * L.risers_per_flight);
   L.tread = s.tread;
   L.run = (L.risers_per_flight - 1) * s.tread;
@@ -154,21 +157,20 @@ std::vector<Eigen::Vector3d> StairwellLayout::walking_path(int from_floor, int t
   const double z0 = lower * floor_height;
   const double zm = z0 + floor_height / 2;
   const double z1 = z0 + floor_height;
-  const double wa = flight_width / 2;             // flight A centreline
-  const double wb = width - flight_width / 2;     // flight B centreline
-  const double s_top = floor_landing + run;       // where the mid landing starts
-  const double s_mid = (s_top + length) / 2;      // middle of the mid landing
+  const double wa = flight_width / 2;          // flight A centreline
+  const double wb = width - flight_width / 2;  // flight B centreline
+  const double s_top = floor_landing + run;    // where the mid landing starts
+  const double s_mid = (s_top + length) / 2;   // middle of the mid landing
   auto p = [&](double s, double w, double z) {
     const Eigen::Vector2d xy = world(s, w);
     return Eigen::Vector3d{xy.x(), xy.y(), z};
   };
   // Upward route; reversed for going down.
   std::vector<Eigen::Vector3d> path{
-      p(0.3, width / 2, z0),           p(floor_landing - 0.35, wa, z0),
-      p(floor_landing, wa, z0),        p(s_top, wa, zm),
-      p(s_mid, wa + 0.15, zm),         p(s_mid, wb - 0.15, zm),
-      p(s_top, wb, zm),                p(floor_landing, wb, z1),
-      p(floor_landing - 0.35, wb, z1), p(0.3, width / 2, z1)};
+      p(0.3, width / 2, z0), p(floor_landing - 0.35, wa, z0), p(floor_landing, wa, z0),
+      p(s_top, wa, zm),      p(s_mid, wa + 0.15, zm),         p(s_mid, wb - 0.15, zm),
+      p(s_top, wb, zm),      p(floor_landing, wb, z1),        p(floor_landing - 0.35, wb, z1),
+      p(0.3, width / 2, z1)};
   if (from_floor > to_floor) std::reverse(path.begin(), path.end());
   return path;
 }
@@ -294,7 +296,8 @@ BuildingGeometry build_geometry(const BuildingSpec& spec) {
     for (const WallSpec& w : spec.walls) {
       if (!on_floor(w.floors)) continue;
       std::vector<Opening> openings;
-      for (const DoorSpec& d : w.doors) openings.push_back({d.at, d.at + d.width, z0, z0 + d.height});
+      for (const DoorSpec& d : w.doors)
+        openings.push_back({d.at, d.at + d.width, z0, z0 + d.height});
       add_wall(w.from, w.to, w.thickness, z0, z1, openings, SolidKind::Wall, 0.6f, out);
     }
     for (const SpaceSpec& sp : spec.spaces) {

@@ -58,7 +58,8 @@ Scan simulate_vlp16_scan(const RayCaster& caster, const Vlp16Config& c, double t
         for (int l = 0; l < 16; ++l) {
           const double t = vlp16_firing_time(c, s, l);
           const double az = vlp16_azimuth(c, t);
-          const Eigen::Vector3d d_local{cos_el[l] * std::cos(az), cos_el[l] * std::sin(az), sin_el[l]};
+          const Eigen::Vector3d d_local{cos_el[l] * std::cos(az), cos_el[l] * std::sin(az),
+                                        sin_el[l]};
           const Eigen::Vector3d d = T.linear() * d_local;
           RayHit hit;
           if (!caster.cast(origin, d, c.max_range, &hit, &dyn)) continue;
@@ -70,8 +71,8 @@ Scan simulate_vlp16_scan(const RayCaster& caster, const Vlp16Config& c, double t
           p.x = static_cast<float>(d_local.x() * range);
           p.y = static_cast<float>(d_local.y() * range);
           p.z = static_cast<float>(d_local.z() * range);
-          p.intensity = static_cast<float>(
-              std::clamp(std::round(255.0 * hit.reflectivity * (0.25 + 0.75 * cos_inc)), 0.0, 255.0));
+          p.intensity = static_cast<float>(std::clamp(
+              std::round(255.0 * hit.reflectivity * (0.25 + 0.75 * cos_inc)), 0.0, 255.0));
           p.ring = vlp16_ring(l);
           p.time = static_cast<float>(t);
           out.push_back(p);

@@ -78,7 +78,8 @@ double ElevatorTimeline::door_open(double t) const {
 }
 
 void elevator_boxes_at(const BuildingSpec& spec, const BuildingGeometry& geo,
-                       const std::vector<ElevatorTimeline>& timelines, double t, DynamicBoxes& out) {
+                       const std::vector<ElevatorTimeline>& timelines, double t,
+                       DynamicBoxes& out) {
   for (size_t i = 0; i < geo.elevators.size() && i < timelines.size(); ++i) {
     const ElevatorLayout& e = geo.elevators[i];
     const double z = timelines[i].car_z(t);
@@ -96,10 +97,16 @@ void elevator_boxes_at(const BuildingSpec& spec, const BuildingGeometry& geo,
 MotionBuilder::MotionBuilder(const BuildingSpec& spec, const BuildingGeometry& geometry,
                              MotionConfig config, int start_floor, const Eigen::Vector2d& start_xy,
                              double start_yaw)
-    : spec_(spec), geo_(geometry), cfg_(config), floor_(start_floor), xy_(start_xy),
-      z_(spec.floor_z(start_floor)), yaw_(start_yaw) {
+    : spec_(spec),
+      geo_(geometry),
+      cfg_(config),
+      floor_(start_floor),
+      xy_(start_xy),
+      z_(spec.floor_z(start_floor)),
+      yaw_(start_yaw) {
   for (const ElevatorLayout& e : geo_.elevators)
-    elevators_.emplace_back(spec_.floor_z(e.spec->initial_floor), e.spec->speed, e.spec->acceleration);
+    elevators_.emplace_back(spec_.floor_z(e.spec->initial_floor), e.spec->speed,
+                            e.spec->acceleration);
   emit(0.0, {xy_.x(), xy_.y(), z_}, yaw_);
   begin_segment({"floor", floor_, 0, 0, "", 0.0, 0.0});
 }
@@ -110,7 +117,8 @@ const FloorGrid& MotionBuilder::grid(int floor) {
   return *g;
 }
 
-void MotionBuilder::emit(double t, const Eigen::Vector3d& p, double yaw, double pitch, double roll) {
+void MotionBuilder::emit(double t, const Eigen::Vector3d& p, double yaw, double pitch,
+                         double roll) {
   StampedPose s;
   s.stamp = t;
   s.position = p;
@@ -204,7 +212,8 @@ void MotionBuilder::follow(const std::vector<Eigen::Vector3d>& raw, double speed
       const int n = std::max(2, static_cast<int>(std::ceil(arc / ds)));
       for (int k = 1; k <= n; ++k) {
         const double s = static_cast<double>(k) / n;
-        const Eigen::Vector2d q = (1 - s) * (1 - s) * p_in + 2 * s * (1 - s) * p.head<2>() + s * s * p_out;
+        const Eigen::Vector2d q =
+            (1 - s) * (1 - s) * p_in + 2 * s * (1 - s) * p.head<2>() + s * s * p_out;
         pts.push_back({q.x(), q.y(), p.z()});
       }
     }
@@ -220,16 +229,19 @@ void MotionBuilder::follow(const std::vector<Eigen::Vector3d>& raw, double speed
       heading[i] = d.norm() > 1e-9 ? std::atan2(d.y(), d.x()) : (i ? heading[i - 1] : yaw_);
     }
     for (size_t i = 1; i + 1 < n; ++i) {
-      const double dk = std::abs(wrap(heading[i + 1] - heading[i - 1])) / std::max(1e-6, s[i + 1] - s[i - 1]);
+      const double dk =
+          std::abs(wrap(heading[i + 1] - heading[i - 1])) / std::max(1e-6, s[i + 1] - s[i - 1]);
       if (dk > 1e-6) vmax[i] = std::min(vmax[i], std::sqrt(cfg_.lateral_accel / dk));
     }
     // 2. Speed profile: accelerate from rest, brake to rest.
     std::vector<double> v(n, 0);
     for (size_t i = 1; i < n; ++i)
-      v[i] = std::min(vmax[i], std::sqrt(v[i - 1] * v[i - 1] + 2 * cfg_.walk_accel * (s[i] - s[i - 1])));
+      v[i] = std::min(vmax[i],
+                      std::sqrt(v[i - 1] * v[i - 1] + 2 * cfg_.walk_accel * (s[i] - s[i - 1])));
     v[n - 1] = 0;
     for (size_t i = n - 1; i-- > 0;)
-      v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2 * cfg_.walk_accel * (s[i + 1] - s[i])));
+      v[i] =
+          std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2 * cfg_.walk_accel * (s[i + 1] - s[i])));
     // 3. Face the way to go first.
     if (!keep_heading) turn_to(heading[0]);
     const double yaw_offset = keep_heading ? wrap(yaw_ - heading[0]) : 0.0;
@@ -257,10 +269,13 @@ void MotionBuilder::follow(const std::vector<Eigen::Vector3d>& raw, double speed
       }
       pitch = sm;
       double rise = 0;
-      for (const StairwellLayout& sw : geo_.stairwells) rise = sw.rise;  // all stairs share rises closely
+      for (const StairwellLayout& sw : geo_.stairwells)
+        rise = sw.rise;  // all stairs share rises closely
       if (rise > 0) {
         for (size_t i = 0; i < n; ++i) {
-          const double phase = (pts[i].z() - std::floor(pts[i].z() / spec_.floor_height) * spec_.floor_height) / rise;
+          const double phase =
+              (pts[i].z() - std::floor(pts[i].z() / spec_.floor_height) * spec_.floor_height) /
+              rise;
           bounce[i] = cfg_.step_bounce * (0.5 - 0.5 * std::cos(2 * M_PI * phase));
           pitch[i] += cfg_.step_pitch_deg * M_PI / 180 * std::sin(2 * M_PI * phase);
         }
@@ -274,7 +289,8 @@ void MotionBuilder::follow(const std::vector<Eigen::Vector3d>& raw, double speed
       const double dsi = s[i] - s[i - 1];
       const double vm = std::max(0.5 * (v[i] + v[i - 1]), 0.02);
       t += dsi / vm;
-      emit(t, {pts[i].x(), pts[i].y(), pts[i].z() + bounce[i]}, wrap(heading[i] + yaw_offset), pitch[i]);
+      emit(t, {pts[i].x(), pts[i].y(), pts[i].z() + bounce[i]}, wrap(heading[i] + yaw_offset),
+           pitch[i]);
     }
     t_ = t;
     xy_ = path.back().head<2>();
@@ -295,7 +311,9 @@ bool MotionBuilder::walk_to(const Eigen::Vector2d& goal) {
 
 bool MotionBuilder::take_stairs(size_t index, int to_floor) {
   const StairwellLayout& s = geo_.stairwells.at(index);
-  const auto has = [&](int f) { return std::find(s.floors.begin(), s.floors.end(), f) != s.floors.end(); };
+  const auto has = [&](int f) {
+    return std::find(s.floors.begin(), s.floors.end(), f) != s.floors.end();
+  };
   if (std::abs(to_floor - floor_) != 1 || !has(floor_) || !has(to_floor)) return false;
   const Eigen::Vector2d outside = s.outside_door(0.9);
   if (!walk_to(outside)) return false;
@@ -328,7 +346,9 @@ bool MotionBuilder::take_stairs(size_t index, int to_floor) {
 bool MotionBuilder::ride_elevator(size_t index, int to_floor) {
   const ElevatorLayout& e = geo_.elevators.at(index);
   ElevatorTimeline& tl = elevators_.at(index);
-  const auto has = [&](int f) { return std::find(e.floors.begin(), e.floors.end(), f) != e.floors.end(); };
+  const auto has = [&](int f) {
+    return std::find(e.floors.begin(), e.floors.end(), f) != e.floors.end();
+  };
   if (to_floor == floor_ || !has(floor_) || !has(to_floor)) return false;
   const Eigen::Vector2d outside = e.outside_door(1.2);
   if (!walk_to(outside)) return false;

@@ -29,12 +29,10 @@ RayCaster::RayCaster(const std::vector<Box>& solids) : impl_(std::make_unique<Im
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                        RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                        solids.size() * 8));
-  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0,
-                                                             RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-                                                             solids.size() * 12));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), solids.size() * 8));
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), solids.size() * 12));
   // 12 triangles per box; faces listed by corner bits (x, y, z).
   static const unsigned faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
                                         {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
@@ -47,7 +45,8 @@ RayCaster::RayCaster(const std::vector<Box>& solids) : impl_(std::make_unique<Im
       v[(b * 8 + c) * 3 + 2] = static_cast<float>((c & 4) ? box.hi.z() : box.lo.z());
     }
     for (int f = 0; f < 12; ++f)
-      for (int k = 0; k < 3; ++k) idx[(b * 12 + f) * 3 + k] = static_cast<unsigned>(b * 8 + faces[f][k]);
+      for (int k = 0; k < 3; ++k)
+        idx[(b * 12 + f) * 3 + k] = static_cast<unsigned>(b * 8 + faces[f][k]);
     impl_->reflectivity.push_back(box.reflectivity);
   }
   rtcCommitGeometry(geom);

@@ -25,7 +25,9 @@ class Planner {
       const auto fl = spec_.expand(s.floors);
       if (std::find(fl.begin(), fl.end(), floor) != fl.end()) spaces.push_back(&s);
     }
-    if (spaces.empty()) throw InputError("building '" + spec_.name + "' has no spaces on floor " + std::to_string(floor));
+    if (spaces.empty())
+      throw InputError("building '" + spec_.name + "' has no spaces on floor " +
+                       std::to_string(floor));
     const FloorGrid& grid = mb.grid(floor);
     // Without a point to start from, the goal must still be reachable from
     // the building's circulation (a stair or elevator door on this floor).
@@ -34,19 +36,22 @@ class Planner {
       for (const auto& s : geo_.stairwells)
         if (std::count(s.floors.begin(), s.floors.end(), floor)) anchor = s.outside_door(0.9);
       for (const auto& e : geo_.elevators)
-        if (!anchor && std::count(e.floors.begin(), e.floors.end(), floor)) anchor = e.outside_door(1.2);
+        if (!anchor && std::count(e.floors.begin(), e.floors.end(), floor))
+          anchor = e.outside_door(1.2);
     }
     for (int attempt = 0; attempt < 400; ++attempt) {
-      const SpaceSpec& s = *spaces[std::uniform_int_distribution<size_t>(0, spaces.size() - 1)(rng_)];
+      const SpaceSpec& s =
+          *spaces[std::uniform_int_distribution<size_t>(0, spaces.size() - 1)(rng_)];
       const double m = 0.8;
       if (s.rect.width() < 2 * m || s.rect.depth() < 2 * m) continue;
-      const Eigen::Vector2d p{std::uniform_real_distribution<double>(s.rect.x0 + m, s.rect.x1 - m)(rng_),
-                              std::uniform_real_distribution<double>(s.rect.y0 + m, s.rect.y1 - m)(rng_)};
+      const Eigen::Vector2d p{
+          std::uniform_real_distribution<double>(s.rect.x0 + m, s.rect.x1 - m)(rng_),
+          std::uniform_real_distribution<double>(s.rect.y0 + m, s.rect.y1 - m)(rng_)};
       if (!grid.free(p)) continue;
       // Prefer goals within max_distance; relax after many tries.
       const double reach = attempt < 200 ? max_distance : 1e9;
-      if (from && ((p - *from).norm() < min_distance || (p - *from).norm() > reach ||
-                   !grid.plan(*from, p)))
+      if (from &&
+          ((p - *from).norm() < min_distance || (p - *from).norm() > reach || !grid.plan(*from, p)))
         continue;
       if (anchor && !grid.plan(*anchor, p)) continue;
       return p;
@@ -59,7 +64,8 @@ class Planner {
     for (int k = 0; k < count; ++k) {
       const Eigen::Vector2d here = mb.position();
       const Eigen::Vector2d g = random_goal(mb, mb.floor(), &here, 4.0, max_distance);
-      if (!mb.walk_to(g)) throw InputError("scenario: cannot walk to a goal on floor " + std::to_string(mb.floor()));
+      if (!mb.walk_to(g))
+        throw InputError("scenario: cannot walk to a goal on floor " + std::to_string(mb.floor()));
       if (uniform() < 0.3) mb.pause(0.5 + 1.5 * uniform());
     }
   }
@@ -81,7 +87,8 @@ class Planner {
         std::vector<size_t> ok;
         for (size_t i = 0; i < geo_.elevators.size(); ++i) {
           const auto& f = geo_.elevators[i].floors;
-          if (std::count(f.begin(), f.end(), to) && std::count(f.begin(), f.end(), mb.floor())) ok.push_back(i);
+          if (std::count(f.begin(), f.end(), to) && std::count(f.begin(), f.end(), mb.floor()))
+            ok.push_back(i);
         }
         if (!ok.empty() && mb.ride_elevator(ok[pick(ok.size())], to)) return;
       }
@@ -118,24 +125,28 @@ std::vector<int> connected_pair_floors(const BuildingGeometry& geo, bool stairs)
 
 }  // namespace
 
-Motion plan_scenario(const BuildingSpec& spec, const BuildingGeometry& geo, const std::string& scenario,
-                     std::uint64_t seed, double duration, const MotionConfig& config) {
+Motion plan_scenario(const BuildingSpec& spec, const BuildingGeometry& geo,
+                     const std::string& scenario, std::uint64_t seed, double duration,
+                     const MotionConfig& config) {
   const auto names = scenario_names();
   if (std::find(names.begin(), names.end(), scenario) == names.end())
-    throw InputError("unknown scenario '" + scenario + "' (scenarios: stairs, elevator, same-floor, tour)");
+    throw InputError("unknown scenario '" + scenario +
+                     "' (scenarios: stairs, elevator, same-floor, tour)");
   Planner P(spec, geo, seed);
   int start_floor = spec.lowest_floor;
   std::vector<int> lows;
   if (scenario == "stairs" || scenario == "elevator") {
     lows = connected_pair_floors(geo, scenario == "stairs");
     if (lows.empty())
-      throw InputError("building '" + spec.name + "' has no " + (scenario == "stairs" ? "stairs" : "elevator") +
+      throw InputError("building '" + spec.name + "' has no " +
+                       (scenario == "stairs" ? "stairs" : "elevator") +
                        " between adjacent floors for scenario '" + scenario + "'");
   }
   int low = lows.empty() ? spec.lowest_floor : lows[P.pick(lows.size())];
   if (scenario == "stairs") start_floor = low + 1;  // one storey down
   if (scenario == "elevator") start_floor = low;    // one storey up
-  if (scenario == "same-floor") start_floor = spec.lowest_floor + P.between(0, spec.floor_count - 1);
+  if (scenario == "same-floor")
+    start_floor = spec.lowest_floor + P.between(0, spec.floor_count - 1);
   // Start somewhere free, facing a random way.
   MotionBuilder probe(spec, geo, config, start_floor, spec.footprint.center(), 0);
   const Eigen::Vector2d start = P.random_goal(probe, start_floor);
@@ -203,9 +214,10 @@ Motion plan_scenario(const BuildingSpec& spec, const BuildingGeometry& geo, cons
     m.duration = duration;
   }
   // Drop empty segments (zero length).
-  m.segments.erase(std::remove_if(m.segments.begin(), m.segments.end(),
-                                  [](const MotionSegment& s) { return s.t_end - s.t_start < 1e-6; }),
-                   m.segments.end());
+  m.segments.erase(
+      std::remove_if(m.segments.begin(), m.segments.end(),
+                     [](const MotionSegment& s) { return s.t_end - s.t_start < 1e-6; }),
+      m.segments.end());
   return m;
 }
 

@@ -1,8 +1,7 @@
 #include "munes/sim/simulate.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
+#include <nlohmann/json.hpp>
 
 namespace munes::sim {
 
@@ -61,7 +60,8 @@ SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& cfg,
 
   // Pressure for the whole run (cheap), merged into the scan stream by time.
   const BarometerInput bin = barometer_input(spec, geo, m, cfg.mount);
-  std::vector<PressureSample> pressure = simulate_barometer(cfg.barometer, bin, 0.0, m.duration, cfg.seed);
+  std::vector<PressureSample> pressure =
+      simulate_barometer(cfg.barometer, bin, 0.0, m.duration, cfg.seed);
   res.pressure_samples = pressure.size();
 
   RayCaster caster(geo.solids);

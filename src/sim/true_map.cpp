@@ -15,12 +15,17 @@ int TrueMapBuilder::floor_of(double base_z) const {
 }
 
 void TrueMapBuilder::insert(Cloud& cloud, const io::MapPoint& p) {
-  auto key = [&](float v) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / cfg_.voxel_m)) + (1 << 20)) & 0x1FFFFF; };
+  auto key = [&](float v) {
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / cfg_.voxel_m)) +
+                                      (1 << 20)) &
+           0x1FFFFF;
+  };
   const std::uint64_t k = key(p.x) | (key(p.y) << 21) | (key(p.z) << 42);
   cloud.voxels.try_emplace(k, p);
 }
 
-void TrueMapBuilder::add(const Scan& scan, const std::function<Eigen::Isometry3d(double)>& sensor_at) {
+void TrueMapBuilder::add(const Scan& scan,
+                         const std::function<Eigen::Isometry3d(double)>& sensor_at) {
   const Eigen::Isometry3d T0 = sensor_at(scan.stamp);
   if (!keyframes_.empty()) {
     const Eigen::Isometry3d last = keyframes_.back().isometry();
@@ -38,8 +43,12 @@ void TrueMapBuilder::add(const Scan& scan, const std::function<Eigen::Isometry3d
   const int floor = floor_of(base_z);
   for (const PointXYZIRT& p : scan.points) {
     const Eigen::Vector3d w = sensor_at(scan.stamp + p.time) * Eigen::Vector3d(p.x, p.y, p.z);
-    io::MapPoint m{static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()),
-                   p.intensity, p.ring, floor};
+    io::MapPoint m{static_cast<float>(w.x()),
+                   static_cast<float>(w.y()),
+                   static_cast<float>(w.z()),
+                   p.intensity,
+                   p.ring,
+                   floor};
     insert(map_, m);
     if (p.ring <= cfg_.max_ground_ring) insert(ground_, m);
   }
@@ -70,7 +79,8 @@ io::MapFolder TrueMapBuilder::finish(const SimulationResult& run) const {
     out.elevators.push_back({e.spec->name, c.x(), c.y(), spec_.floor_z(e.floors.front()),
                              spec_.floor_z(e.floors.back()), e.floors});
   }
-  const int start = run.motion.segments.empty() ? spec_.lowest_floor : run.motion.segments.front().floor;
+  const int start =
+      run.motion.segments.empty() ? spec_.lowest_floor : run.motion.segments.front().floor;
   std::vector<int> visited = run.floors_visited;
   std::sort(visited.begin(), visited.end());
   visited.erase(std::unique(visited.begin(), visited.end()), visited.end());

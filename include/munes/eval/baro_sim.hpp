@@ -13,7 +13,8 @@ struct BaroSimOptions {
   std::vector<std::string> buildings{"building1"};
   std::vector<std::string> scenarios{"stairs", "elevator", "same-floor", "tour"};
   int seeds = 10;
-  std::vector<baro::FloorMethod> methods{baro::FloorMethod::kThreshold, baro::FloorMethod::kPlateau};
+  std::vector<baro::FloorMethod> methods{baro::FloorMethod::kThreshold,
+                                         baro::FloorMethod::kPlateau};
   bool clean = false;  ///< barometer without systematic effects
 };
 
@@ -29,10 +30,12 @@ struct BaroSimRow {
   int true_transitions = 0, detected = 0, matched = 0, kind_correct = 0;
   int false_floor_changes = 0;  ///< detected transitions that match none
   double precision() const { return detected ? static_cast<double>(matched) / detected : 1.0; }
-  double recall() const { return true_transitions ? static_cast<double>(matched) / true_transitions : 1.0; }
-  MeanStd dz_error_stairs;    ///< |dz_est - dz_true| over matched stairs transitions, mean of trials
+  double recall() const {
+    return true_transitions ? static_cast<double>(matched) / true_transitions : 1.0;
+  }
+  MeanStd dz_error_stairs;  ///< |dz_est - dz_true| over matched stairs transitions, mean of trials
   MeanStd dz_error_elevator;
-  MeanStd same_floor_error;   ///< mean |z_est - z_true| of Eq. 1 on floor plateaus (raw)
+  MeanStd same_floor_error;  ///< mean |z_est - z_true| of Eq. 1 on floor plateaus (raw)
   int final_floor_correct = 0;
 };
 

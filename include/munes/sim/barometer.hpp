@@ -11,18 +11,18 @@ namespace munes::sim {
 
 struct BarometerConfig {
   double rate_hz = 50.0;
-  double reference_pa = 101325.0;   ///< pressure at z = 0 at the start of the run
-  double white_sigma_pa = 2.5;      ///< per-sample white noise (BMP180-like)
-  double correlated_sigma_pa = 0.8; ///< slow, filtered noise (phone-like), AR(1)
+  double reference_pa = 101325.0;    ///< pressure at z = 0 at the start of the run
+  double white_sigma_pa = 2.5;       ///< per-sample white noise (BMP180-like)
+  double correlated_sigma_pa = 0.8;  ///< slow, filtered noise (phone-like), AR(1)
   double correlated_tau_s = 3.0;
-  double quantization_pa = 1.0;     ///< output resolution; 0 = none
-  bool clean = false;               ///< no drift, zone offsets or transients
-  double drift_pa_per_hour = 100.0; ///< magnitude of the weather trend (1 hPa/h)
+  double quantization_pa = 1.0;             ///< output resolution; 0 = none
+  bool clean = false;                       ///< no drift, zone offsets or transients
+  double drift_pa_per_hour = 100.0;         ///< magnitude of the weather trend (1 hPa/h)
   double stairwell_overpressure_pa = 20.0;  ///< smoke-control pressurisation
   double shaft_stack_pa_per_m = 1.0;        ///< stack effect in elevator shafts
   double door_transient_pa = 8.0;           ///< amplitude of door pulses
   double door_transient_tau_s = 1.5;
-  double zone_time_constant_s = 1.0;        ///< how fast offsets settle
+  double zone_time_constant_s = 1.0;  ///< how fast offsets settle
 };
 
 /// Where the sensor is, for zone effects: 0 outside, 1 stairwell, 2 car.

@@ -72,9 +72,9 @@ struct BoxSpec {
 struct StairwellSpec {
   std::string name;
   Rect rect;
-  std::string up = "+x";  ///< +x | -x | +y | -y: direction of flight A
-  double rise = 0.17;     ///< target step rise [m]; adjusted to divide the storey
-  double tread = 0.28;    ///< [m]
+  std::string up = "+x";       ///< +x | -x | +y | -y: direction of flight A
+  double rise = 0.17;          ///< target step rise [m]; adjusted to divide the storey
+  double tread = 0.28;         ///< [m]
   double floor_landing = 1.4;  ///< depth of the landing at each floor [m]
   double door_width = 1.0;
   FloorSet floors;  ///< floors it connects (consecutive); empty = all
@@ -83,14 +83,14 @@ struct StairwellSpec {
 struct ElevatorSpec {
   std::string name;
   Eigen::Vector2d center = Eigen::Vector2d::Zero();  ///< car centre
-  double car_width = 1.6;  ///< along the door wall [m]
-  double car_depth = 1.4;  ///< [m]
+  double car_width = 1.6;                            ///< along the door wall [m]
+  double car_depth = 1.4;                            ///< [m]
   std::string door = "south";  ///< side of the car and shaft that has the doors
   double door_width = 1.0;
-  double speed = 1.0;  ///< [m/s], paper's V_elv
+  double speed = 1.0;         ///< [m/s], paper's V_elv
   double acceleration = 1.0;  ///< [m/s^2]
-  double door_time = 2.5;  ///< time to open or close [s]
-  FloorSet floors;  ///< floors served; empty = all
+  double door_time = 2.5;     ///< time to open or close [s]
+  FloorSet floors;            ///< floors served; empty = all
   int initial_floor = 0;
 };
 

@@ -22,7 +22,8 @@ class FloorGrid {
   std::optional<std::vector<Eigen::Vector2d>> plan(const Eigen::Vector2d& from,
                                                    const Eigen::Vector2d& to) const;
   /// Nearest free cell centre within max_distance.
-  std::optional<Eigen::Vector2d> nearest_free(const Eigen::Vector2d& p, double max_distance = 2.0) const;
+  std::optional<Eigen::Vector2d> nearest_free(const Eigen::Vector2d& p,
+                                              double max_distance = 2.0) const;
   int floor() const { return floor_; }
 
  private:

@@ -9,7 +9,17 @@
 
 namespace munes::sim {
 
-enum class SolidKind { Slab, Wall, StairStep, StairLanding, StairWall, ShaftWall, Clutter, Car, Door };
+enum class SolidKind {
+  Slab,
+  Wall,
+  StairStep,
+  StairLanding,
+  StairWall,
+  ShaftWall,
+  Clutter,
+  Car,
+  Door
+};
 
 struct Box {
   Eigen::Vector3d lo = Eigen::Vector3d::Zero();
@@ -43,13 +53,14 @@ struct StairwellLayout {
   Eigen::Vector2d outside_door(double distance = 1.0) const;
   /// Feet path (x, y, z of the walking surface) from the inside of the door
   /// on `from_floor` to the inside of the door on `to_floor` (adjacent).
-  std::vector<Eigen::Vector3d> walking_path(int from_floor, int to_floor, double floor_height) const;
+  std::vector<Eigen::Vector3d> walking_path(int from_floor, int to_floor,
+                                            double floor_height) const;
 };
 
 struct ElevatorLayout {
   const ElevatorSpec* spec = nullptr;
-  Rect car;    ///< car interior
-  Rect shaft;  ///< shaft interior
+  Rect car;                     ///< car interior
+  Rect shaft;                   ///< shaft interior
   Eigen::Vector2d door_normal;  ///< unit, pointing out of the car through the doors
   double car_height = 2.4;
   std::vector<int> floors;  ///< served, ascending

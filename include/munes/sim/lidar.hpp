@@ -22,8 +22,8 @@ struct Vlp16Config {
 };
 
 /// Elevation [deg] of each laser in firing order (laser id 0..15).
-inline constexpr std::array<double, 16> kVlp16Elevations = {
-    -15, 1, -13, 3, -11, 5, -9, 7, -7, 9, -5, 11, -3, 13, -1, 15};
+inline constexpr std::array<double, 16> kVlp16Elevations = {-15, 1, -13, 3,  -11, 5,  -9, 7,
+                                                            -7,  9, -5,  11, -3,  13, -1, 15};
 /// Time between two lasers of one firing sequence [s] (VLP-16 manual).
 inline constexpr double kVlp16LaserInterval = 2.304e-6;
 

@@ -15,25 +15,25 @@
 namespace munes::sim {
 
 struct MotionConfig {
-  double walk_speed = 1.0;      ///< [m/s]
-  double walk_accel = 0.5;      ///< [m/s^2]
-  double lateral_accel = 0.5;   ///< limits speed in turns [m/s^2]
-  double corner_radius = 0.6;   ///< of rounded turns [m]
-  double turn_rate = 1.0;       ///< in-place turns [rad/s]
-  double stairs_speed = 0.35;   ///< horizontal speed on stairs [m/s]
-  double car_walk_speed = 0.5;  ///< into and out of an elevator car [m/s]
-  double robot_radius = 0.35;   ///< clearance from walls [m]
-  double step_bounce = 0.02;    ///< vertical bounce per step [m]
+  double walk_speed = 1.0;          ///< [m/s]
+  double walk_accel = 0.5;          ///< [m/s^2]
+  double lateral_accel = 0.5;       ///< limits speed in turns [m/s^2]
+  double corner_radius = 0.6;       ///< of rounded turns [m]
+  double turn_rate = 1.0;           ///< in-place turns [rad/s]
+  double stairs_speed = 0.35;       ///< horizontal speed on stairs [m/s]
+  double car_walk_speed = 0.5;      ///< into and out of an elevator car [m/s]
+  double robot_radius = 0.35;       ///< clearance from walls [m]
+  double step_bounce = 0.02;        ///< vertical bounce per step [m]
   double stair_pitch_factor = 0.5;  ///< share of the stair slope the body pitches
-  double step_pitch_deg = 1.5;  ///< pitch oscillation per step
+  double step_pitch_deg = 1.5;      ///< pitch oscillation per step
 };
 
 /// One interval of the run, as written to segments.json.
 struct MotionSegment {
-  std::string kind;  ///< floor | stairs | elevator
-  int floor = 0;     ///< for floor
+  std::string kind;                  ///< floor | stairs | elevator
+  int floor = 0;                     ///< for floor
   int from_floor = 0, to_floor = 0;  ///< for stairs and elevator
-  std::string via;   ///< stairwell or elevator name
+  std::string via;                   ///< stairwell or elevator name
   double t_start = 0, t_end = 0;
 };
 

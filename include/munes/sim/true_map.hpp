@@ -10,8 +10,8 @@
 namespace munes::sim {
 
 struct TrueMapConfig {
-  double voxel_m = 0.05;            ///< one point kept per voxel
-  int max_ground_ring = 4;          ///< paper: rings 0..4 are ground
+  double voxel_m = 0.05;    ///< one point kept per voxel
+  int max_ground_ring = 4;  ///< paper: rings 0..4 are ground
   double keyframe_distance_m = 0.25;
   double keyframe_angle_deg = 5.0;
 };

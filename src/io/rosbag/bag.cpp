@@ -57,15 +57,48 @@ struct FieldReader {
     using F = sensor_msgs::PointField;
     p += offset;
     switch (datatype) {
-      case F::INT8: { std::int8_t v; std::memcpy(&v, p, 1); return v; }
-      case F::UINT8: { std::uint8_t v; std::memcpy(&v, p, 1); return v; }
-      case F::INT16: { std::int16_t v; std::memcpy(&v, p, 2); return v; }
-      case F::UINT16: { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
-      case F::INT32: { std::int32_t v; std::memcpy(&v, p, 4); return v; }
-      case F::UINT32: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
-      case F::FLOAT32: { float v; std::memcpy(&v, p, 4); return v; }
-      case F::FLOAT64: { double v; std::memcpy(&v, p, 8); return v; }
-      default: return std::nan("");
+      case F::INT8: {
+        std::int8_t v;
+        std::memcpy(&v, p, 1);
+        return v;
+      }
+      case F::UINT8: {
+        std::uint8_t v;
+        std::memcpy(&v, p, 1);
+        return v;
+      }
+      case F::INT16: {
+        std::int16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+      }
+      case F::UINT16: {
+        std::uint16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+      }
+      case F::INT32: {
+        std::int32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      case F::UINT32: {
+        std::uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      case F::FLOAT32: {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      case F::FLOAT64: {
+        double v;
+        std::memcpy(&v, p, 8);
+        return v;
+      }
+      default:
+        return std::nan("");
     }
   }
   bool is_integer() const {
@@ -77,11 +110,20 @@ struct FieldReader {
 std::uint32_t field_size(std::uint8_t datatype) {
   using F = sensor_msgs::PointField;
   switch (datatype) {
-    case F::INT8: case F::UINT8: return 1;
-    case F::INT16: case F::UINT16: return 2;
-    case F::INT32: case F::UINT32: case F::FLOAT32: return 4;
-    case F::FLOAT64: return 8;
-    default: return 0;
+    case F::INT8:
+    case F::UINT8:
+      return 1;
+    case F::INT16:
+    case F::UINT16:
+      return 2;
+    case F::INT32:
+    case F::UINT32:
+    case F::FLOAT32:
+      return 4;
+    case F::FLOAT64:
+      return 8;
+    default:
+      return 0;
   }
 }
 
@@ -186,9 +228,9 @@ void BagWriter::write_scan(const std::string& topic, const Scan& scan) {
     return f;
   };
   using F = sensor_msgs::PointField;
-  msg.fields = {field("x", 0, F::FLOAT32),         field("y", 4, F::FLOAT32),
-                field("z", 8, F::FLOAT32),         field("intensity", 12, F::FLOAT32),
-                field("ring", 16, F::UINT16),      field("time", 18, F::FLOAT32)};
+  msg.fields = {field("x", 0, F::FLOAT32),    field("y", 4, F::FLOAT32),
+                field("z", 8, F::FLOAT32),    field("intensity", 12, F::FLOAT32),
+                field("ring", 16, F::UINT16), field("time", 18, F::FLOAT32)};
   msg.is_bigendian = false;
   msg.point_step = 22;
   msg.row_step = msg.point_step * msg.width;
@@ -306,8 +348,10 @@ bool to_scan(const sensor_msgs::PointCloud2& msg, Scan& scan, std::string& reaso
       }
       if (ft) {
         double t = ft->read(p);
-        if (ft->is_integer()) t *= 1e-9;          // Ouster/Nebula: nanoseconds
-        else if (t > 1e5) t -= scan.stamp;         // absolute stamps (Hesai)
+        if (ft->is_integer())
+          t *= 1e-9;  // Ouster/Nebula: nanoseconds
+        else if (t > 1e5)
+          t -= scan.stamp;  // absolute stamps (Hesai)
         q.time = static_cast<float>(t);
       }
       scan.points.push_back(q);
