@@ -28,7 +28,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("munes ") + munes::kVersion);
   bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "log debug messages");
+  app.add_flag("-v,--verbose", verbose, "log debug messages")->each([](const std::string&) {
+    spdlog::set_level(spdlog::level::debug);
+  });
 
   int code = kOk;
 
@@ -203,6 +205,5 @@ int main(int argc, char** argv) {
     one_line_error(std::string("internal error: ") + e.what());
     return kInternalError;
   }
-  (void)verbose;
   return code;
 }
