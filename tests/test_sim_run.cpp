@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "munes/baro/pressure_altitude.hpp"
+#include "munes/core/error.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/tum.hpp"
 #include "munes/sim/barometer.hpp"
@@ -215,4 +216,48 @@ TEST(SimulateCli, BadInputGetsOneLineAndNonZeroExit) {
   EXPECT_NE(text.find("cannot read bag"), std::string::npos) << text;
   EXPECT_EQ(run("--version", &text), 0);
   EXPECT_NE(text.find("munes 0."), std::string::npos);
+}
+
+TEST(Route, StepsAreFollowedInOrder) {
+  const BuildingSpec spec = building_preset("building1");
+  const BuildingGeometry geo = build_geometry(spec);
+  const RouteSpec r = parse_route_yaml(
+      "start: {floor: 1, x: 30.0, y: 8.0, yaw_deg: 180}\n"
+      "steps:\n"
+      "  - walk: [15.0, 8.0]\n"
+      "  - pause: 3\n"
+      "  - stairs: {to: 2}\n"
+      "  - walk: [20.0, 8.5]\n"
+      "  - elevator: {to: 1, via: E0}\n"
+      "  - walk: [5.5, 4.5]\n");
+  const Motion m = plan_route(spec, geo, r);
+  std::vector<std::string> kinds;
+  for (const auto& s : m.segments) kinds.push_back(s.kind);
+  EXPECT_EQ(kinds, (std::vector<std::string>{"floor", "stairs", "floor", "elevator", "floor"}));
+  const StampedPose end = m.base.poses().back();
+  EXPECT_NEAR(end.position.x(), 5.5, 1e-6);
+  EXPECT_NEAR(end.position.y(), 4.5, 1e-6);
+  EXPECT_NEAR(end.position.z(), spec.floor_z(1), 1e-6);
+}
+
+TEST(Route, BadRoutesNameTheStep) {
+  const BuildingSpec spec = building_preset("building1");
+  const BuildingGeometry geo = build_geometry(spec);
+  auto error = [&](const std::string& yaml) -> std::string {
+    try {
+      plan_route(spec, geo, parse_route_yaml(yaml, "test"));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string start = "start: {floor: 1, x: 30.0, y: 8.0}\nsteps:\n";
+  EXPECT_NE(error(start + "  - walk: [7.2, 3.0]\n").find("route step 0: cannot walk"),
+            std::string::npos);
+  EXPECT_NE(error(start + "  - stairs: {to: 3}\n").find("route step 0: no stairs"),
+            std::string::npos);
+  EXPECT_NE(error(start + "  - elevator: {to: 2, via: E9}\n").find("no elevator named 'E9'"),
+            std::string::npos);
+  EXPECT_NE(error(start + "  - fly: 2\n").find("'steps[0]'"), std::string::npos);
+  EXPECT_NE(error("steps:\n  - pause: 1\n").find("'start'"), std::string::npos);
 }

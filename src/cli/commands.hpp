@@ -17,6 +17,7 @@ int run_bag_info(const BagInfoOptions& o);
 
 struct SimulateOptions {
   std::string scenario = "tour";
+  std::string route;  ///< YAML route file; replaces the scenario
   std::string building = "building1";
   unsigned long long seed = 0;
   double duration = 0;

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   auto* simulate = app.add_subcommand("simulate", "simulate a recording (ROS1 bag) with ground truth");
   simulate->add_option("--scenario", sim.scenario, "stairs | elevator | same-floor | tour")
       ->capture_default_str();
+  simulate->add_option("--route", sim.route, "YAML route (start and steps) instead of a scenario");
   simulate->add_option("--building", sim.building, "preset (building1, tower5, campus) or YAML spec")
       ->capture_default_str();
   simulate->add_option("--seed", sim.seed, "random seed")->capture_default_str();

@@ -27,6 +27,7 @@ void write_text(const std::string& path, const std::string& text) {
 sim::SimulationConfig to_config(const SimulateOptions& o) {
   sim::SimulationConfig c;
   c.scenario = o.scenario;
+  if (!o.route.empty()) c.route = sim::load_route(o.route);
   c.seed = o.seed;
   if (!(o.duration >= 0)) throw InputError("--duration must be zero or positive");
   c.duration = o.duration;
@@ -106,7 +107,10 @@ Summary simulate_to_folder(const SimulateOptions& o) {
 
 void print_summary(const SimulateOptions& o, const Summary& s) {
   std::printf("building:         %s\n", o.building.c_str());
-  std::printf("scenario:         %s (seed %llu)\n", o.scenario.c_str(), o.seed);
+  if (o.route.empty())
+    std::printf("scenario:         %s (seed %llu)\n", o.scenario.c_str(), o.seed);
+  else
+    std::printf("route:            %s\n", o.route.c_str());
   std::printf("duration:         %.1f s\n", s.duration);
   std::printf("scans:            %zu (%.0f points a scan)\n", s.scans,
               s.scans ? static_cast<double>(s.points) / s.scans : 0.0);

@@ -192,12 +192,7 @@ Motion plan_scenario(const BuildingSpec& spec, const BuildingGeometry& geo,
   mb.pause(10.0);  // and stand still at the end, as a recording ends
   mb.finish();
 
-  Motion m;
-  m.base = mb.base_trajectory();
-  m.segments = mb.segments();
-  m.elevators = mb.elevators();
-  m.door_events = mb.door_events();
-  m.duration = mb.time();
+  Motion m = to_motion(mb);
   if (duration > 0 && m.duration > duration) {
     std::vector<StampedPose> cut;
     for (const StampedPose& p : m.base.poses())
@@ -213,6 +208,16 @@ Motion plan_scenario(const BuildingSpec& spec, const BuildingGeometry& geo,
     m.segments = segs;
     m.duration = duration;
   }
+  return m;
+}
+
+Motion to_motion(const MotionBuilder& mb) {
+  Motion m;
+  m.base = mb.base_trajectory();
+  m.segments = mb.segments();
+  m.elevators = mb.elevators();
+  m.door_events = mb.door_events();
+  m.duration = mb.time();
   // Drop empty segments (zero length).
   m.segments.erase(
       std::remove_if(m.segments.begin(), m.segments.end(),

@@ -37,7 +37,9 @@ SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& cfg,
   const BuildingGeometry geo = build_geometry(spec);
   SimulationResult res;
   res.epoch = cfg.epoch;
-  res.motion = plan_scenario(spec, geo, cfg.scenario, cfg.seed, cfg.duration, cfg.motion);
+  res.motion = cfg.route
+                   ? plan_route(spec, geo, *cfg.route, cfg.motion)
+                   : plan_scenario(spec, geo, cfg.scenario, cfg.seed, cfg.duration, cfg.motion);
   const Motion& m = res.motion;
   if (sink.on_motion) sink.on_motion(m);
 
@@ -101,7 +103,7 @@ std::string segments_json(const BuildingSpec& spec, const SimulationConfig& cfg,
   using nlohmann::json;
   json j;
   j["building"] = spec.name;
-  j["scenario"] = cfg.scenario;
+  j["scenario"] = cfg.route ? "route" : cfg.scenario;
   j["seed"] = cfg.seed;
   j["epoch"] = res.epoch;
   j["duration_s"] = res.motion.duration;

@@ -3,6 +3,7 @@
 // time order, and the exact ground truth. ROS-free: the caller decides where
 // messages go (the CLI writes a ROS1 bag).
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ namespace munes::sim {
 
 struct SimulationConfig {
   std::string scenario = "tour";
+  std::optional<RouteSpec> route;  ///< when set, this route instead of the scenario
   std::uint64_t seed = 0;
   double duration = 0;  ///< 0 = the scenario's own length
   Vlp16Config lidar;
