@@ -62,9 +62,8 @@ TEST(CliPlan, BadInputIsOneLineAndExitsWithTwo) {
        "munes: error: " + empty + " has no voxels\n"},
       {"plan --voxels " + csv + " --robot-speed -1 --from 0:0,0 --to 0:1,0",
        "munes: error: robot speed must be a positive speed, got -1.000000\n"},
-      {"plan --map /tmp/x --from 0:0,0 --to 0:1,0",
-       "munes: error: --map is not yet supported (the mapping pipeline is not done); use "
-       "--building or --voxels\n"},
+      {"plan --map /tmp/munes_no_such_map_folder --from 0:0,0 --to 0:1,0",
+       "munes: error: map folder '/tmp/munes_no_such_map_folder' does not exist\n"},
       {"plan --from 0:0,0 --to 0:1,0",
        "munes: error: give exactly one of --building, --map, --voxels\n"},
       {"plan --building building1 --from 1:6.5,8 --to 2:6.5,8 --elevator E9=1",

@@ -79,9 +79,11 @@ int run_eval_baro_real(const EvalBaroRealOptions& o);
 /// Where the navigation map comes from and how the robot moves (plan and tour).
 struct NavigationOptions {
   std::string building;  // preset name or YAML spec
-  std::string map_dir;   // a `munes map` folder (not yet supported)
+  std::string map_dir;   // a map folder (`munes simulate --map-out`, later `munes map`)
   std::string voxels;    // a voxel CSV
   double voxel_size = 0.5;
+  double robot_radius = 0.3;  // --map: clearance from obstacles [m]
+  int max_ground_ring = 4;    // --map: rings 0..this are ground channels
   std::vector<std::string> elevators;  // "ID=FLOOR": where each car waits
   bool call_ahead = false;
   bool no_stairs = false;

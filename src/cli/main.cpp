@@ -137,7 +137,11 @@ int main(int argc, char** argv) {
   // munes plan / munes tour
   auto add_navigation = [](CLI::App* cmd, NavigationOptions& n) {
     cmd->add_option("--building", n.building, "building spec: preset name or YAML file");
-    cmd->add_option("--map", n.map_dir, "map folder written by munes map");
+    cmd->add_option("--map", n.map_dir, "map folder (munes simulate --map-out, munes map)");
+    cmd->add_option("--robot-radius", n.robot_radius, "--map: clearance from obstacles [m]")
+        ->capture_default_str();
+    cmd->add_option("--max-ground-ring", n.max_ground_ring, "--map: highest ground ring")
+        ->capture_default_str();
     cmd->add_option("--voxels", n.voxels, "voxel CSV (x,y,z,kind)");
     cmd->add_option("--voxel-size", n.voxel_size, "voxel size [m]")->capture_default_str();
     cmd->add_option("--elevator", n.elevators, "ID=FLOOR: floor where that car waits (repeatable)");

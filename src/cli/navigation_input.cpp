@@ -6,6 +6,7 @@
 #include "munes/core/error.hpp"
 #include "munes/sim/building.hpp"
 #include "munes/voxel/building_raster.hpp"
+#include "munes/voxel/map_voxelizer.hpp"
 #include "munes/voxel/top_view.hpp"
 #include "munes/voxel/voxel_csv.hpp"
 
@@ -15,10 +16,15 @@ voxel::NavigationMap load_navigation_map(const NavigationOptions& o) {
   const int sources = !o.building.empty() + !o.map_dir.empty() + !o.voxels.empty();
   if (sources != 1) throw InputError("give exactly one of --building, --map, --voxels");
   if (!(o.voxel_size > 0)) throw InputError("--voxel-size must be positive");
-  if (!o.map_dir.empty())
-    throw InputError(
-        "--map is not yet supported (the mapping pipeline is not done); use "
-        "--building or --voxels");
+  if (!o.map_dir.empty()) {
+    if (!(o.robot_radius >= 0)) throw InputError("--robot-radius must not be negative");
+    if (o.max_ground_ring < 0) throw InputError("--max-ground-ring must not be negative");
+    voxel::MapVoxelizerOptions options;
+    options.voxel_size = o.voxel_size;
+    options.robot_radius = o.robot_radius;
+    options.max_ground_ring = o.max_ground_ring;
+    return voxel::read_map_navigation(o.map_dir, options);
+  }
   if (!o.voxels.empty())
     return voxel::read_voxel_csv(o.voxels, {o.voxel_size, o.voxel_size, o.voxel_size});
   voxel::RasterOptions raster;

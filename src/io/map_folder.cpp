@@ -96,22 +96,31 @@ MapFolder read_map_folder(const std::string& dir) {
   m.map = read_points(dir + "/map.pcd");
   m.ground = read_points(dir + "/ground.pcd");
   if (fs::exists(dir + "/trajectory.tum")) m.trajectory = read_tum(dir + "/trajectory.tum").poses();
-  const std::string where = "map folder '" + dir + "': ";
-  try {
-    for (const auto& t : read_json(dir + "/transitions.json"))
-      m.transitions.push_back({t.at("t_start").get<double>(), t.at("t_end").get<double>(),
-                               t.at("from_floor").get<int>(), t.at("to_floor").get<int>(),
-                               t.at("dz_m").get<double>(), t.at("kind").get<std::string>()});
-    for (const auto& e : read_json(dir + "/elevators.json"))
-      m.elevators.push_back({e.at("id").get<std::string>(), e.at("x").get<double>(),
-                             e.at("y").get<double>(), e.at("z_min").get<double>(),
-                             e.at("z_max").get<double>(), e.at("floors_served").get<std::vector<int>>()});
-    if (fs::exists(dir + "/floors.json"))
-      for (const auto& f : read_json(dir + "/floors.json"))
-        m.floors.push_back({f.at("index").get<int>(), f.at("altitude_m").get<double>()});
-  } catch (const json::exception& e) {
-    throw InputError(where + "a record lacks a field or has the wrong type (" + std::string(e.what()) + ")");
-  }
+  // Each file's records are checked on their own, so the message names the file.
+  auto records = [&](const std::string& name, auto&& take) {
+    const std::string path = dir + "/" + name;
+    try {
+      for (const auto& r : read_json(path)) take(r);
+    } catch (const json::exception& e) {
+      throw InputError("map folder: '" + path + "': a record lacks a field or has the wrong type (" +
+                       std::string(e.what()) + ")");
+    }
+  };
+  records("transitions.json", [&](const json& t) {
+    m.transitions.push_back({t.at("t_start").get<double>(), t.at("t_end").get<double>(),
+                             t.at("from_floor").get<int>(), t.at("to_floor").get<int>(),
+                             t.at("dz_m").get<double>(), t.at("kind").get<std::string>()});
+  });
+  records("elevators.json", [&](const json& e) {
+    m.elevators.push_back({e.at("id").get<std::string>(), e.at("x").get<double>(),
+                           e.at("y").get<double>(), e.at("z_min").get<double>(),
+                           e.at("z_max").get<double>(),
+                           e.at("floors_served").get<std::vector<int>>()});
+  });
+  if (fs::exists(dir + "/floors.json"))
+    records("floors.json", [&](const json& f) {
+      m.floors.push_back({f.at("index").get<int>(), f.at("altitude_m").get<double>()});
+    });
   return m;
 }
 

@@ -1,0 +1,211 @@
+// The navigation map of a map folder, built from building1's simulated tour
+// at the true poses, against the building spec it was scanned in.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <queue>
+
+#include "munes/planning/nav_graph.hpp"
+#include "munes/sim/geometry.hpp"
+#include "munes/sim/true_map.hpp"
+#include "munes/voxel/building_raster.hpp"
+#include "munes/voxel/map_voxelizer.hpp"
+#include "support/run_cli.hpp"
+
+namespace {
+
+using namespace munes;
+namespace fs = std::filesystem;
+
+const sim::BuildingSpec& building1() {
+  static const sim::BuildingSpec spec = sim::building_preset("building1");
+  return spec;
+}
+
+// One simulated tour for all tests: floors 1 -> 2 -> 1, by stairs and elevator.
+const io::MapFolder& tour_map() {
+  static const io::MapFolder folder = [] {
+    sim::SimulationConfig cfg;
+    cfg.scenario = "tour";
+    cfg.seed = 1;
+    cfg.lidar.azimuth_step_deg = 0.8;
+    sim::TrueMapBuilder builder(building1(), cfg);
+    const sim::Motion* motion = nullptr;
+    sim::SimulationSink sink;
+    sink.on_motion = [&](const sim::Motion& m) { motion = &m; };
+    sink.on_scan = [&](const Scan& s) {
+      builder.add(s, [&](double t) { return sim::sensor_pose(*motion, cfg.mount, t - cfg.epoch); });
+    };
+    const sim::SimulationResult run = sim::simulate(building1(), cfg, sink);
+    return builder.finish(run);
+  }();
+  return folder;
+}
+
+const voxel::NavigationMap& tour_navigation() {
+  static const voxel::NavigationMap map = voxel::voxelize_map_folder(tour_map());
+  return map;
+}
+
+std::string tour_folder() {
+  static const std::string dir = [] {
+    const fs::path d = fs::temp_directory_path() / "munes_test_map_voxelizer" / "map";
+    io::write_map_folder(d.string(), tour_map());
+    return d.string();
+  }();
+  return dir;
+}
+
+double feet_distance_to_trajectory(const io::MapFolder& folder, const Eigen::Vector3d& p) {
+  double best = 1e9;
+  for (const StampedPose& k : folder.trajectory)
+    if (std::abs(k.position.z() - 0.75 - p.z()) < 0.3)
+      best = std::min(best, (k.position.head<2>() - p.head<2>()).norm());
+  return best;
+}
+
+}  // namespace
+
+TEST(MapVoxelizer, FloorsOneAndTwoAtTheirLevels) {
+  const voxel::NavigationMap& map = tour_navigation();
+  ASSERT_EQ(map.floor_count(), 2);
+  EXPECT_EQ(map.lowest_floor(), 1);
+  // building1's floors are 3.64 m apart: 7 voxels of 0.52 m, as the rasteriser makes them.
+  EXPECT_NEAR(map.voxel_size().z, 0.52, 1e-3);
+  EXPECT_EQ(map.floor_z(0), 7);
+  EXPECT_EQ(map.floor_z(1), 14);
+  int per_floor[2] = {0, 0};
+  for (const voxel::Voxel& v : map.voxels())
+    if (v.kind == voxel::VoxelKind::kFloor) ++per_floor[v.floor];
+  EXPECT_GT(per_floor[0], 500);
+  EXPECT_GT(per_floor[1], 500);
+}
+
+TEST(MapVoxelizer, CorridorsSeenAreFreeAndNothingIsInsideAWall) {
+  const voxel::NavigationMap& map = tour_navigation();
+  const voxel::NavigationMap raster = voxel::rasterize_building(building1());
+  ASSERT_NEAR(raster.voxel_size().z, map.voxel_size().z, 1e-3);  // same voxel levels
+  // Corridor voxels of the spec within 3 m of where the robot walked on that floor.
+  const sim::Rect corridor = building1().spaces.front().rect;
+  int seen = 0, present = 0;
+  for (const voxel::Voxel& v : raster.voxels()) {
+    if (v.kind != voxel::VoxelKind::kFloor) continue;
+    const Eigen::Vector3d p = raster.position(v.index);
+    if (!corridor.contains(p.head<2>())) continue;
+    if (feet_distance_to_trajectory(tour_map(), p) > 3.0) continue;
+    ++seen;
+    present += map.contains(v.index);
+  }
+  ASSERT_GT(seen, 100);
+  EXPECT_GE(present, 0.9 * seen) << present << " of " << seen;
+  // No floor or stairs voxel centre lies in a wall at standing height.
+  const sim::BuildingGeometry geometry = sim::build_geometry(building1());
+  int inside = 0;
+  for (const voxel::Voxel& v : map.voxels()) {
+    if (v.kind == voxel::VoxelKind::kElevator) continue;
+    const Eigen::Vector3d p = map.position(v.index) + Eigen::Vector3d(0, 0, 0.5);
+    for (const sim::Box& b : geometry.solids) {
+      const bool wall = b.kind == sim::SolidKind::Wall || b.kind == sim::SolidKind::ShaftWall ||
+                        b.kind == sim::SolidKind::StairWall;
+      if (wall && (p.array() > b.lo.array()).all() && (p.array() < b.hi.array()).all()) {
+        ++inside;
+        ADD_FAILURE() << "voxel " << v.index.x << "," << v.index.y << "," << v.index.z
+                      << " lies in a wall";
+      }
+    }
+  }
+  EXPECT_EQ(inside, 0);
+}
+
+TEST(MapVoxelizer, StairsAloneConnectTheFloors) {
+  const voxel::NavigationMap& map = tour_navigation();
+  int stairs = 0;
+  for (const voxel::Voxel& v : map.voxels()) stairs += v.kind == voxel::VoxelKind::kStairs;
+  EXPECT_GT(stairs, 10);
+  // Breadth-first over walking and stairs edges only (no rides).
+  const planning::NavGraph graph(map, {});
+  const int start = map.find(map.index_on_floor(0, 20.0, 8.0));
+  ASSERT_GE(start, 0);
+  std::vector<char> seen(graph.node_count(), 0);
+  std::queue<int> open;
+  open.push(start);
+  seen[start] = 1;
+  bool reached_floor2 = false;
+  while (!open.empty()) {
+    const int n = open.front();
+    open.pop();
+    if (!graph.is_exit(n) && map.voxel(n).kind == voxel::VoxelKind::kFloor &&
+        map.voxel(n).floor == 1)
+      reached_floor2 = true;
+    for (const planning::Edge& e : graph.edges(n))
+      if (e.mode != planning::MoveMode::kRide && !seen[e.to]) seen[e.to] = 1, open.push(e.to);
+  }
+  EXPECT_TRUE(reached_floor2);
+}
+
+TEST(MapVoxelizer, ElevatorE0ServesFloorsOneAndTwo) {
+  const voxel::NavigationMap& map = tour_navigation();
+  const int e = map.elevator_index("E0");
+  ASSERT_GE(e, 0);
+  const voxel::Elevator& elevator = map.elevators()[e];
+  EXPECT_EQ(elevator.floors_served, (std::vector<int>{0, 1}));
+  // building1's E0 car centre (12.3, 4.95) on the 0.5 m grid.
+  EXPECT_EQ(elevator.x, 25);
+  EXPECT_EQ(elevator.y, 10);
+}
+
+TEST(MapVoxelizer, PlanOnTheMapFolderMatchesTheBuildingSpec) {
+  const std::string dir = tour_folder();
+  for (const char* car : {"E0=1", "E0=2"}) {
+    const std::string route =
+        " --from 1:30,8 --to 2:6.5,8 --elevator " + std::string(car) + " --json";
+    const auto on_map = test::run_cli("plan --map " + dir + route);
+    const auto on_spec = test::run_cli("plan --building building1" + route);
+    ASSERT_EQ(on_map.code, 0) << on_map.out;
+    ASSERT_EQ(on_spec.code, 0) << on_spec.out;
+    const auto a = nlohmann::json::parse(on_map.out), b = nlohmann::json::parse(on_spec.out);
+    const double ta = a["total_time_s"], tb = b["total_time_s"];
+    EXPECT_NEAR(ta, tb, 0.1 * tb) << car;
+    auto modes = [](const nlohmann::json& j) {
+      std::vector<std::string> m;
+      for (const auto& s : j["legs"][0]["segments"]) m.push_back(s["mode"]);
+      return m;
+    };
+    EXPECT_EQ(modes(a), modes(b)) << car;
+  }
+}
+
+TEST(MapVoxelizer, MissingOrMalformedFolderIsOneLineNamingTheFile) {
+  const fs::path bad = fs::temp_directory_path() / "munes_test_map_voxelizer" / "bad";
+  fs::remove_all(bad);
+  fs::create_directories(bad);
+  for (const char* f : {"map.pcd", "ground.pcd", "trajectory.tum", "elevators.json", "floors.json"})
+    fs::copy_file(fs::path(tour_folder()) / f, bad / f);
+  std::ofstream(bad / "transitions.json") << "[{\"t_start\": ";
+  const std::string route = " --from 1:30,8 --to 2:6.5,8";
+  const auto malformed = test::run_cli("plan --map " + bad.string() + route);
+  EXPECT_EQ(malformed.code, 2);
+  EXPECT_NE(malformed.out.find((bad / "transitions.json").string()), std::string::npos)
+      << malformed.out;
+  EXPECT_EQ(std::count(malformed.out.begin(), malformed.out.end(), '\n'), 1) << malformed.out;
+
+  // A record without a field names its file too.
+  std::ofstream(bad / "transitions.json") << "[{\"t_start\": 1}]";
+  const auto incomplete = test::run_cli("plan --map " + bad.string() + route);
+  EXPECT_EQ(incomplete.code, 2);
+  EXPECT_NE(incomplete.out.find((bad / "transitions.json").string()), std::string::npos)
+      << incomplete.out;
+
+  const std::string missing = (fs::temp_directory_path() / "munes_no_such_map").string();
+  const fs::path stops = bad / "stops.yaml";
+  std::ofstream(stops) << "stops: [\"1:30,8\", \"2:6.5,8\"]\n";
+  const auto absent = test::run_cli("tour --map " + missing + " --stops " + stops.string());
+  EXPECT_EQ(absent.code, 2);
+  EXPECT_EQ(absent.out.rfind("munes: error: ", 0), 0u) << absent.out;
+  EXPECT_NE(absent.out.find(missing), std::string::npos) << absent.out;
+  EXPECT_EQ(std::count(absent.out.begin(), absent.out.end(), '\n'), 1) << absent.out;
+}
