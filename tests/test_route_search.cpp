@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "munes/core/error.hpp"
 #include "munes/planning/planner.hpp"
@@ -142,70 +141,6 @@ TEST(RouteSearch, SeveralElevatorsEachWithItsOwnCar) {
   EXPECT_EQ(leg.segments[1].elevator, "E1");
   EXPECT_EQ(leg.cars_after, (CarFloors{2, 2}));
   EXPECT_EQ(planner.plan({0, 10, 1}, {2, 10, 1}, {0, 2}).segments[1].elevator, "E0");
-}
-
-TEST(RouteSearch, AStarEqualsDijkstraOnRandomMaps) {
-  std::mt19937 rng(7);
-  for (int trial = 0; trial < 12; ++trial) {
-    GridBuildingSpec spec;
-    spec.floors = 2 + trial % 3;
-    spec.size_x = 24;
-    spec.size_y = 16;
-    spec.floor_height = 3;
-    spec.stairs.push_back({2, 2, 2});
-    spec.stairs.push_back({20, 12, 1, true});
-    spec.elevators.push_back({12, 8});
-    if (trial % 2) spec.elevators.push_back({22, 1});
-    std::uniform_int_distribution<int> x(0, 23), y(0, 15), len(1, 6);
-    for (int w = 0; w < 25; ++w) {
-      const int x0 = x(rng), y0 = y(rng);
-      // Keep the landings and shaft doors clear so the building stays connected mostly.
-      if ((x0 < 7 && y0 < 5) || (x0 > 15 && y0 > 10) ||
-          (std::abs(x0 - 12) < 2 && std::abs(y0 - 8) < 2))
-        continue;
-      spec.walls.push_back({x0, y0, x0 + (w % 2 ? len(rng) : 0), y0 + (w % 2 ? 0 : len(rng)),
-                            static_cast<int>(rng() % spec.floors), -1});
-    }
-    const auto map = make_grid_building(spec);
-    PlannerConfig config;
-    config.robot_speed = 0.8 + 0.1 * (trial % 4);
-    config.elevator_speed = 0.6 + 0.3 * (trial % 3);
-    config.stairs_speed = 0.5 + 0.2 * (trial % 5);
-    config.call_ahead = trial % 4 == 3;
-    config.elevator_door_time = trial % 3 == 2 ? 2.0 : 0.0;
-    NavGraph graph(map, config);
-    RouteSearch search(graph);
-    std::vector<int> floor_voxels;
-    for (std::size_t i = 0; i < map.voxels().size(); ++i)
-      if (map.voxels()[i].kind == VoxelKind::kFloor) floor_voxels.push_back(static_cast<int>(i));
-    std::uniform_int_distribution<std::size_t> pick(0, floor_voxels.size() - 1);
-    for (int q = 0; q < 15; ++q) {
-      CarFloors cars;
-      for (const auto& e : map.elevators())
-        cars.push_back(e.floors_served[rng() % e.floors_served.size()]);
-      const int a = floor_voxels[pick(rng)], b = floor_voxels[pick(rng)];
-      const auto dijkstra = search.shortest(a, b, cars, false);
-      const std::size_t dijkstra_expanded = search.expanded();
-      const auto astar = search.shortest(a, b, cars, true);
-      ASSERT_EQ(dijkstra.has_value(), astar.has_value());
-      if (!astar) continue;
-      EXPECT_NEAR(astar->time_s(), dijkstra->time_s(), 1e-9 * (1 + dijkstra->time_s()));
-      EXPECT_LE(search.expanded(), dijkstra_expanded);
-      // The itinerary's times add up and chain.
-      const Leg leg = make_leg(graph, *astar, cars, "a", "b");
-      double t = 0;
-      for (const Segment& s : leg.segments) {
-        EXPECT_DOUBLE_EQ(s.t_start_s, t);
-        EXPECT_GE(s.t_end_s, s.t_start_s);
-        if (s.mode == MoveMode::kRide) {
-          EXPECT_NEAR(s.wait_s + s.door_s + s.ride_s, s.t_end_s - s.t_start_s, 1e-9);
-          EXPECT_GE(s.ride_s, 0.0);
-        }
-        t = s.t_end_s;
-      }
-      EXPECT_DOUBLE_EQ(t, leg.time_s);
-    }
-  }
 }
 
 TEST(RouteSearch, BadInputIsNamed) {

@@ -28,7 +28,7 @@ struct Later {
 
 }  // namespace
 
-RouteSearch::RouteSearch(const NavGraph& graph) : graph_(&graph) {
+RouteSearch::RouteSearch(const NavGraph& graph) : graph_(&graph), portal_heuristic_(graph) {
   const auto& elevators = graph.map().elevators();
   if (elevators.size() > 64) throw InputError("at most 64 elevators are supported");
   int stops = 0;
@@ -37,32 +37,29 @@ RouteSearch::RouteSearch(const NavGraph& graph) : graph_(&graph) {
     stops += static_cast<int>(e.stop_z.size());
   }
   wait_travel_.assign(stops, 0.0);
-  // Lower bounds on time: horizontal distance at the fastest horizontal speed,
-  // vertical distance at the fastest vertical speed (stairs or car), straight
-  // line at the fastest speed of all. Each is consistent, so is their max.
-  const PlannerConfig& c = graph.config();
-  const double stairs = c.allow_stairs ? c.effective_stairs_speed() : 0.0;
-  inv_horizontal_speed_ = 1.0 / std::max(c.robot_speed, stairs);
-  inv_vertical_speed_ = 1.0 / std::max(c.elevator_speed, stairs);
-  inv_max_speed_ = 1.0 / std::max({c.robot_speed, stairs, c.elevator_speed});
 }
 
-void RouteSearch::begin(const CarFloors& cars) {
-  const auto& elevators = graph_->map().elevators();
+std::vector<double> boarding_waits(const NavGraph& graph, const CarFloors& cars) {
+  const auto& elevators = graph.map().elevators();
   if (cars.size() != elevators.size())
     throw InputError("expected the car floor of " + std::to_string(elevators.size()) +
                      " elevators, got " + std::to_string(cars.size()));
-  const double dz_size = graph_->map().voxel_size().z;
+  const double dz_size = graph.map().voxel_size().z;
+  std::vector<double> waits;
   for (std::size_t e = 0; e < elevators.size(); ++e) {
     const auto& served = elevators[e].floors_served;
     if (std::find(served.begin(), served.end(), cars[e]) == served.end())
       throw InputError("elevator " + elevators[e].id + " does not serve floor " +
                        std::to_string(cars[e]));
-    const int car_z = graph_->map().floor_z(cars[e]);
-    for (std::size_t k = 0; k < elevators[e].stop_z.size(); ++k)
-      wait_travel_[stop_offset_[e] + k] =
-          elevator_travel_time(graph_->config(), (elevators[e].stop_z[k] - car_z) * dz_size);
+    const int car_z = graph.map().floor_z(cars[e]);
+    for (int stop_z : elevators[e].stop_z)
+      waits.push_back(elevator_travel_time(graph.config(), (stop_z - car_z) * dz_size));
   }
+  return waits;
+}
+
+void RouteSearch::begin(const CarFloors& cars) {
+  wait_travel_ = boarding_waits(*graph_, cars);
   if (++generation_ == 0) {  // stamps wrapped: clear them once
     for (auto& layer : layers_) {
       std::fill(layer->seen.begin(), layer->seen.end(), 0);
@@ -94,15 +91,8 @@ int RouteSearch::layer_for(std::uint64_t mask) {
 void RouteSearch::run(int start, std::span<const int> goals, int heuristic_goal) {
   const NavGraph& graph = *graph_;
   const bool call_ahead = graph.config().call_ahead;
-  Eigen::Vector3f target = Eigen::Vector3f::Zero();
-  if (heuristic_goal >= 0) target = graph.position(heuristic_goal);
-  auto heuristic = [&](int node) -> double {
-    if (heuristic_goal < 0) return 0.0;
-    const Eigen::Vector3f d = graph.position(node) - target;
-    const double horizontal = std::hypot(d.x(), d.y()), vertical = std::abs(d.z());
-    return std::max({horizontal * inv_horizontal_speed_, vertical * inv_vertical_speed_,
-                     std::hypot(horizontal, vertical) * inv_max_speed_});
-  };
+  const bool informed = heuristic_goal >= 0;
+  if (informed) portal_heuristic_.prepare(heuristic_goal, wait_travel_);
 
   found_.assign(goals.size(), {-1, -1});
   std::size_t remaining = goals.size();
@@ -114,11 +104,13 @@ void RouteSearch::run(int start, std::span<const int> goals, int heuristic_goal)
       const Layer& base = *layers_[0];
       if (base.seen[node] == generation_ && base.g[node] <= g) return;
     }
+    const double h = informed ? portal_heuristic_(node) : 0.0;
+    if (h == kInf) return;  // even the relaxed graph cannot reach the goal from here
     l.seen[node] = generation_;
     l.g[node] = g;
     l.parent[node] = parent;
     l.parent_layer[node] = static_cast<std::uint8_t>(parent_layer);
-    queue.push({g + heuristic(node), g, node, layer});
+    queue.push({g + h, g, node, layer});
   };
   relax(start, 0, 0.0, -1, 0);
 

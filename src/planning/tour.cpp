@@ -33,14 +33,11 @@ int TourSolver::intern(const CarFloors& cars) {
 const std::vector<TourSolver::LegResult>& TourSolver::legs_from(int stop, int cars) {
   auto it = cache_.find({stop, cars});
   if (it != cache_.end()) return it->second;
-  const CarFloors before = car_states_[cars];
   ++searches_;
-  const auto paths = planner_->search().shortest_to_each(nodes_[stop], nodes_, before);
+  if (!overlay_) overlay_ = std::make_unique<RideOverlay>(planner_->graph(), nodes_);
   std::vector<LegResult> legs;
-  for (const auto& path : paths)
-    legs.push_back(
-        path ? LegResult{path->time_s(), intern(cars_after(planner_->graph(), *path, before))}
-             : LegResult{kInf, cars});
+  for (const auto& leg : overlay_->legs_from(stop, car_states_[cars]))
+    legs.push_back({leg.time_s, intern(leg.cars_after)});
   return cache_.emplace(std::pair{stop, cars}, std::move(legs)).first->second;
 }
 
@@ -168,8 +165,8 @@ Tour TourSolver::build(const std::vector<int>& order) {
   CarFloors cars = car_states_[0];
   for (std::size_t i = 1; i < order.size(); ++i) {
     // The same search as legs_from, so the legs are the ones the solver chose.
-    auto paths = planner_->search().shortest_to_each(nodes_[order[i - 1]], nodes_, cars);
-    const auto& path = paths[order[i]];
+    if (!overlay_) overlay_ = std::make_unique<RideOverlay>(planner_->graph(), nodes_);
+    const auto path = overlay_->path(order[i - 1], order[i], cars);
     if (!path)
       throw NoRouteError(planner_->no_route_message(nodes_[order[i - 1]], nodes_[order[i]]));
     tour.legs.push_back(make_leg(planner_->graph(), *path, cars, to_string(stops_[order[i - 1]]),

@@ -1,6 +1,6 @@
 #pragma once
 // Time-optimal search over the navigation graph: A* with an admissible,
-// consistent heuristic in seconds, or Dijkstra (one goal or many).
+// consistent heuristic in seconds (PortalHeuristic), or Dijkstra (one goal or many).
 //
 // The search state is (node, set of elevators already ridden in this leg).
 // Wait times come from the car floors at the start of the leg, so a car may
@@ -14,11 +14,17 @@
 #include <vector>
 
 #include "munes/planning/nav_graph.hpp"
+#include "munes/planning/portal_heuristic.hpp"
 
 namespace munes::planning {
 
 /// Floor index of each elevator's car, in the order of NavigationMap::elevators().
 using CarFloors = std::vector<int>;
+
+/// Per global stop (elevators in map order, then their stops): the time the car
+/// needs to come there from its floor, the wait at boarding. Throws InputError
+/// on a wrong number of cars or a floor a car does not serve.
+std::vector<double> boarding_waits(const NavGraph& graph, const CarFloors& cars);
 
 struct RoutePath {
   std::vector<int> nodes;     // start ... goal
@@ -66,7 +72,7 @@ class RouteSearch {
   std::vector<int> stop_offset_;
   std::vector<std::pair<int, int>> found_;  // per goal: (node, layer) or (-1, -1)
   std::size_t expanded_ = 0;
-  double inv_horizontal_speed_ = 1, inv_vertical_speed_ = 1, inv_max_speed_ = 1;
+  PortalHeuristic portal_heuristic_;
 };
 
 }  // namespace munes::planning

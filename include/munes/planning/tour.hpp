@@ -10,9 +10,11 @@
 // order. (A deliberately slower leg that parks a car for later is not searched.)
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include "munes/planning/planner.hpp"
+#include "munes/planning/ride_overlay.hpp"
 
 namespace munes::planning {
 
@@ -45,7 +47,7 @@ class TourSolver {
   double evaluate(const std::vector<int>& order);
   /// Throws NoRouteError when no order reaches every stop.
   Tour solve(const TourOptions& options);
-  /// Leg searches run so far (Dijkstra from one stop to all stops).
+  /// Leg searches run so far (one stop to all stops, over the ride overlay).
   std::size_t searches() const { return searches_; }
 
  private:
@@ -66,6 +68,7 @@ class TourSolver {
   std::map<CarFloors, int> car_ids_;
   std::map<std::pair<int, int>, std::vector<LegResult>> cache_;
   std::size_t searches_ = 0;
+  std::unique_ptr<RideOverlay> overlay_;  // built at the first leg
 };
 
 }  // namespace munes::planning
