@@ -1,5 +1,7 @@
 // Planning speed: one query on a 10-floor building (100 m x 60 m, 0.25 m
-// voxels), legs on a 5-floor map at 1 m voxels, and tours of 10 and 50 stops.
+// voxels), warm (search reused, as by a planner answering many queries) and
+// cold (fresh search), legs on a 5-floor map at 1 m voxels, and tours of 10
+// and 50 stops (a fresh solver each, so the ride overlay's walk tables are included).
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -77,6 +79,34 @@ void BM_Query10Floors100x60m025(benchmark::State& state) {
   state.counters["route_s"] = time;
 }
 BENCHMARK(BM_Query10Floors100x60m025)->Unit(benchmark::kMillisecond);
+
+// The first query of a fresh search: building the portal heuristic's tables
+// and allocating the per-node search states are part of it.
+void BM_Query10FloorsCold(benchmark::State& state) {
+  Fixture& f = ten_floors();
+  const int from = f.planner.node_at({0, 1.0, 58.0}, "start");
+  const int to = f.planner.node_at({9, 98.0, 2.0}, "goal");
+  double time = 0;
+  for (auto _ : state) {
+    RouteSearch search(f.planner.graph());
+    time = search.shortest(from, to, {5, 2})->time_s();
+    benchmark::DoNotOptimize(time);
+  }
+  state.counters["route_s"] = time;
+}
+BENCHMARK(BM_Query10FloorsCold)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+void BM_PortalHeuristicBuild10Floors(benchmark::State& state) {
+  Fixture& f = ten_floors();
+  int portals = 0;
+  for (auto _ : state) {
+    PortalHeuristic heuristic(f.planner.graph());
+    portals = heuristic.portal_count();
+    benchmark::DoNotOptimize(portals);
+  }
+  state.counters["portals"] = portals;
+}
+BENCHMARK(BM_PortalHeuristicBuild10Floors)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 void BM_Leg5Floors1m(benchmark::State& state) {
   Fixture& f = five_floors();

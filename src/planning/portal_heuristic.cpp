@@ -92,15 +92,16 @@ PortalHeuristic::PortalHeuristic(const NavGraph& graph) : graph_(&graph) {
   inv_max_speed_ = 1.0 / std::max({c.robot_speed, stairs, c.elevator_speed});
   portal_h_.assign(portals, kInf);
   floor_targets_.assign(floors, {});
-  cache_.assign(n, 0.0);
-  cache_stamp_.assign(n, 0);
+  cache_ = ZeroedArray<Cached>(static_cast<std::size_t>(n));
 }
 
 double PortalHeuristic::lower_bound(const Eigen::Vector3f& a, const Eigen::Vector3f& b) const {
   const Eigen::Vector3f d = a - b;
-  const double horizontal = std::hypot(d.x(), d.y()), vertical = std::abs(d.z());
-  return kShrink * std::max({horizontal * inv_horizontal_speed_, vertical * inv_vertical_speed_,
-                             std::hypot(horizontal, vertical) * inv_max_speed_});
+  const double dx = d.x(), dy = d.y(), dz = d.z();
+  const double horizontal2 = dx * dx + dy * dy;
+  return kShrink * std::max({std::sqrt(horizontal2) * inv_horizontal_speed_,
+                             std::abs(dz) * inv_vertical_speed_,
+                             std::sqrt(horizontal2 + dz * dz) * inv_max_speed_});
 }
 
 void PortalHeuristic::prepare(int goal, std::span<const double> wait_per_stop) {
@@ -109,7 +110,7 @@ void PortalHeuristic::prepare(int goal, std::span<const double> wait_per_stop) {
   goal_ = goal;
   goal_floor_ = is_floor_voxel(graph, goal) ? graph.floor(goal) : -1;
   if (++generation_ == 0) {
-    std::fill(cache_stamp_.begin(), cache_stamp_.end(), 0);
+    for (Cached& c : cache_) c.stamp = 0;
     generation_ = 1;
   }
   std::fill(portal_h_.begin(), portal_h_.end(), kInf);
@@ -158,7 +159,8 @@ void PortalHeuristic::prepare(int goal, std::span<const double> wait_per_stop) {
 }
 
 double PortalHeuristic::operator()(int node) {
-  if (cache_stamp_[node] == generation_) return cache_[node];
+  Cached& cached = cache_[node];
+  if (cached.stamp == generation_) return cached.h;
   const NavGraph& graph = *graph_;
   double h = kInf;
   if (portal_of_[node] >= 0) {
@@ -174,8 +176,7 @@ double PortalHeuristic::operator()(int node) {
       h = std::min(h, t.h + lower_bound(at, {t.x, t.y, t.z}));
     }
   }
-  cache_stamp_[node] = generation_;
-  cache_[node] = h;
+  cached = {h, generation_};
   return h;
 }
 

@@ -62,7 +62,7 @@ void RouteSearch::begin(const CarFloors& cars) {
   wait_travel_ = boarding_waits(*graph_, cars);
   if (++generation_ == 0) {  // stamps wrapped: clear them once
     for (auto& layer : layers_) {
-      std::fill(layer->seen.begin(), layer->seen.end(), 0);
+      for (NodeState& state : layer->states) state.seen = 0;
     }
     generation_ = 1;
   }
@@ -78,10 +78,7 @@ int RouteSearch::layer_for(std::uint64_t mask) {
     if (layers_.size() >= 255) throw InputError("too many elevator combinations in one leg");
     auto layer = std::make_unique<Layer>();
     const std::size_t n = static_cast<std::size_t>(graph_->node_count());
-    layer->g.resize(n);
-    layer->parent.resize(n);
-    layer->parent_layer.resize(n);
-    layer->seen.assign(n, 0);
+    layer->states = ZeroedArray<NodeState>(n);
     layers_.push_back(std::move(layer));
   }
   layers_[active_layers_]->mask = mask;
@@ -99,17 +96,15 @@ void RouteSearch::run(int start, std::span<const int> goals, int heuristic_goal)
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, Later> queue;
   auto relax = [&](int node, int layer, double g, int parent, int parent_layer) {
     Layer& l = *layers_[layer];
-    if (l.seen[node] == generation_ && l.g[node] <= g) return;
+    NodeState& state = l.states[node];
+    if (state.seen == generation_ && state.g <= g) return;
     if (layer != 0) {  // (node, no elevator ridden) at least as early dominates
-      const Layer& base = *layers_[0];
-      if (base.seen[node] == generation_ && base.g[node] <= g) return;
+      const NodeState& base = layers_[0]->states[node];
+      if (base.seen == generation_ && base.g <= g) return;
     }
     const double h = informed ? portal_heuristic_(node) : 0.0;
     if (h == kInf) return;  // even the relaxed graph cannot reach the goal from here
-    l.seen[node] = generation_;
-    l.g[node] = g;
-    l.parent[node] = parent;
-    l.parent_layer[node] = static_cast<std::uint8_t>(parent_layer);
+    state = {g, parent, generation_, static_cast<std::uint8_t>(parent_layer)};
     queue.push({g + h, g, node, layer});
   };
   relax(start, 0, 0.0, -1, 0);
@@ -118,7 +113,7 @@ void RouteSearch::run(int start, std::span<const int> goals, int heuristic_goal)
     const QueueEntry top = queue.top();
     queue.pop();
     Layer* l = layers_[top.layer].get();
-    if (top.g != l->g[top.node]) continue;  // superseded by a shorter g
+    if (top.g != l->states[top.node].g) continue;  // superseded by a shorter g
     ++expanded_;
     for (std::size_t i = 0; i < goals.size(); ++i)
       if (goals[i] == top.node && found_[i].first < 0) {
@@ -150,9 +145,10 @@ RoutePath RouteSearch::path_to(int node, int layer) const {
   while (node >= 0) {
     const Layer& l = *layers_[layer];
     path.nodes.push_back(node);
-    path.times.push_back(l.g[node]);
-    const int parent = l.parent[node];
-    layer = l.parent_layer[node];
+    const NodeState& state = l.states[node];
+    path.times.push_back(state.g);
+    const int parent = state.parent;
+    layer = state.parent_layer;
     node = parent;
   }
   std::reverse(path.nodes.begin(), path.nodes.end());

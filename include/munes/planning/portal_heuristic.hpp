@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "munes/planning/nav_graph.hpp"
+#include "munes/planning/zeroed_array.hpp"
 
 namespace munes::planning {
 
@@ -63,8 +64,11 @@ class PortalHeuristic {
   std::vector<std::vector<FloorPortal>> floor_targets_;  // per floor: in-portals by rising h
   int goal_ = -1;
   int goal_floor_ = -1;  // floor of the goal if it is a floor voxel, else -1
-  std::vector<double> cache_;
-  std::vector<std::uint32_t> cache_stamp_;
+  struct Cached {
+    double h;
+    std::uint32_t stamp;  // valid where stamp == generation_
+  };
+  ZeroedArray<Cached> cache_;
   std::uint32_t generation_ = 0;
   double inv_horizontal_speed_ = 1, inv_vertical_speed_ = 1, inv_max_speed_ = 1;
 };

@@ -15,6 +15,7 @@
 
 #include "munes/planning/nav_graph.hpp"
 #include "munes/planning/portal_heuristic.hpp"
+#include "munes/planning/zeroed_array.hpp"
 
 namespace munes::planning {
 
@@ -51,13 +52,18 @@ class RouteSearch {
   std::size_t expanded() const { return expanded_; }
 
  private:
-  // Search arrays for one set of ridden elevators; valid where stamp == generation.
+  // One node's search state, valid where seen == generation; together so a
+  // relaxation touches one cache line.
+  struct NodeState {
+    double g;
+    std::int32_t parent;
+    std::uint32_t seen;
+    std::uint8_t parent_layer;
+  };
+  // Search states for one set of ridden elevators.
   struct Layer {
     std::uint64_t mask = 0;
-    std::vector<double> g;
-    std::vector<std::int32_t> parent;
-    std::vector<std::uint8_t> parent_layer;
-    std::vector<std::uint32_t> seen;
+    ZeroedArray<NodeState> states;
   };
   void begin(const CarFloors& cars);
   int layer_for(std::uint64_t mask);
