@@ -104,31 +104,44 @@ NavGraph::NavGraph(const voxel::NavigationMap& map, const PlannerConfig& config)
           pending.push_back({j, {i, cost, MoveMode::kStairs}});
         }
   }
-  for (int i = 0; i < voxel_count_; ++i) {
-    const voxel::Voxel& v = voxels[i];
-    if (v.kind != VoxelKind::kFloor) continue;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const int j = map.find({v.index.x + dx, v.index.y + dy, v.index.z});
-        if (j < 0 || voxels[j].kind != VoxelKind::kElevator || stop_elevator_[j] < 0) continue;
-        if (!sides_free(v.index, dx, dy, 0)) continue;
-        const float cost = static_cast<float>(length(dx, dy, 0) / walk_speed);
-        const int exit = exit_node(stop_elevator_[j], stop_index_[j]);
-        pending.push_back({exit, {i, cost, MoveMode::kWalk}});
-      }
-  }
-  std::stable_sort(pending.begin(), pending.end(),
-                   [](const PendingEdge& a, const PendingEdge& b) { return a.from < b.from; });
+  // Walks out of each exit node: to the floor voxels next to its board voxel
+  // (found from the few boards rather than from every floor voxel).
+  for (std::size_t e = 0; e < elevators.size(); ++e)
+    for (std::size_t k = 0; k < elevators[e].stop_z.size(); ++k) {
+      const VoxelIndex b{elevators[e].x, elevators[e].y, elevators[e].stop_z[k]};
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          const VoxelIndex from{b.x - dx, b.y - dy, b.z};  // the floor voxel stepping (dx, dy) in
+          const int i = map.find(from);
+          if (i < 0 || voxels[i].kind != VoxelKind::kFloor || !sides_free(from, dx, dy, 0))
+            continue;
+          const float cost = static_cast<float>(length(dx, dy, 0) / walk_speed);
+          pending.push_back(
+              {exit_node(static_cast<int>(e), static_cast<int>(k)), {i, cost, MoveMode::kWalk}});
+        }
+    }
+  // Per source in ascending target order: the order the edges had when found voxel by voxel.
+  std::sort(pending.begin(), pending.end(), [](const PendingEdge& a, const PendingEdge& b) {
+    return a.from != b.from ? a.from < b.from : a.edge.to < b.edge.to;
+  });
 
   for (int i = 0; i < voxel_count_; ++i) {
     const voxel::Voxel& v = voxels[i];
     if (v.kind == VoxelKind::kFloor) {
+      // The 3 x 3 neighbourhood at this height, looked up once: the wall rule
+      // for a diagonal asks for the two axis neighbours.
+      int around[3][3];
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          around[dy + 1][dx + 1] =
+              dx == 0 && dy == 0 ? i : map.find({v.index.x + dx, v.index.y + dy, v.index.z});
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           if (dx == 0 && dy == 0) continue;
-          const int j = map.find({v.index.x + dx, v.index.y + dy, v.index.z});
-          if (j < 0 || !sides_free(v.index, dx, dy, 0)) continue;
+          const int j = around[dy + 1][dx + 1];
+          if (j < 0) continue;
+          if (dx != 0 && dy != 0 && (around[1][dx + 1] < 0 || around[dy + 1][1] < 0)) continue;
           const bool floor = voxels[j].kind == VoxelKind::kFloor;
           const bool board = voxels[j].kind == VoxelKind::kElevator && stop_elevator_[j] >= 0;
           if (!floor && !board) continue;  // stairs edges come from the stairs side
