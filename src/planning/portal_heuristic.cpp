@@ -28,19 +28,27 @@ PortalHeuristic::PortalHeuristic(const NavGraph& graph) : graph_(&graph) {
   const int n = graph.node_count();
   const int floors = graph.map().floor_count();
   portal_of_.assign(n, -1);
-  for (int node = 0; node < n; ++node)
-    if (!is_floor_voxel(graph, node) && !graph.edges(node).empty()) {
-      portal_of_[node] = static_cast<std::int32_t>(portal_nodes_.size());
-      portal_nodes_.push_back(node);
+  std::vector<char> floor_voxel(n);
+  auto add_portal = [&](int node) {
+    portal_of_[node] = static_cast<std::int32_t>(portal_nodes_.size());
+    portal_nodes_.push_back(node);
+  };
+  for (int node = 0; node < n; ++node) {
+    floor_voxel[node] = is_floor_voxel(graph, node);
+    if (!floor_voxel[node] && !graph.edges(node).empty()) add_portal(node);
+  }
+  // One pass over the floor voxels' edges: the portals each floor enters (a
+  // board without rides has no edges but is still entered).
+  floor_in_.assign(floors, {});
+  floor_out_.assign(floors, {});
+  for (int node = 0; node < n; ++node) {
+    if (!floor_voxel[node]) continue;
+    for (const Edge& e : graph.edges(node)) {
+      if (floor_voxel[e.to]) continue;
+      if (portal_of_[e.to] < 0) add_portal(e.to);
+      floor_in_[graph.floor(node)].push_back(portal_of_[e.to]);
     }
-  // Boards have no edges in from other portals but are entered from a floor.
-  for (int node = 0; node < n; ++node)
-    if (is_floor_voxel(graph, node))
-      for (const Edge& e : graph.edges(node))
-        if (portal_of_[e.to] < 0 && !is_floor_voxel(graph, e.to)) {
-          portal_of_[e.to] = static_cast<std::int32_t>(portal_nodes_.size());
-          portal_nodes_.push_back(e.to);
-        }
+  }
   const int portals = portal_count();
 
   std::vector<int> stop_offset;
@@ -49,18 +57,10 @@ PortalHeuristic::PortalHeuristic(const NavGraph& graph) : graph_(&graph) {
     stop_offset.push_back(stops);
     stops += static_cast<int>(e.stop_z.size());
   }
-  floor_in_.assign(floors, {});
-  floor_out_.assign(floors, {});
   entered_from_.assign(portals, {});
   std::vector<std::pair<std::int32_t, PortalEdge>> reverse;  // (to, edge with from)
-  for (int node = 0; node < n; ++node) {
-    const int p = portal_of_[node];
-    if (p < 0) {
-      if (!is_floor_voxel(graph, node)) continue;
-      for (const Edge& e : graph.edges(node))
-        if (portal_of_[e.to] >= 0) floor_in_[graph.floor(node)].push_back(portal_of_[e.to]);
-      continue;
-    }
+  for (int p = 0; p < portals; ++p) {
+    const int node = portal_nodes_[p];
     for (const Edge& e : graph.edges(node)) {
       const int q = portal_of_[e.to];
       if (q < 0) {
