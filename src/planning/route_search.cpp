@@ -28,7 +28,7 @@ struct Later {
 
 }  // namespace
 
-RouteSearch::RouteSearch(const NavGraph& graph) : graph_(&graph) {
+RouteSearch::RouteSearch(const NavGraph& graph) : graph_(&graph), portal_heuristic_(graph) {
   const auto& elevators = graph.map().elevators();
   if (elevators.size() > 64) throw InputError("at most 64 elevators are supported");
   int stops = 0;
@@ -37,35 +37,32 @@ RouteSearch::RouteSearch(const NavGraph& graph) : graph_(&graph) {
     stops += static_cast<int>(e.stop_z.size());
   }
   wait_travel_.assign(stops, 0.0);
-  // Lower bounds on time: horizontal distance at the fastest horizontal speed,
-  // vertical distance at the fastest vertical speed (stairs or car), straight
-  // line at the fastest speed of all. Each is consistent, so is their max.
-  const PlannerConfig& c = graph.config();
-  const double stairs = c.allow_stairs ? c.effective_stairs_speed() : 0.0;
-  inv_horizontal_speed_ = 1.0 / std::max(c.robot_speed, stairs);
-  inv_vertical_speed_ = 1.0 / std::max(c.elevator_speed, stairs);
-  inv_max_speed_ = 1.0 / std::max({c.robot_speed, stairs, c.elevator_speed});
 }
 
-void RouteSearch::begin(const CarFloors& cars) {
-  const auto& elevators = graph_->map().elevators();
+std::vector<double> boarding_waits(const NavGraph& graph, const CarFloors& cars) {
+  const auto& elevators = graph.map().elevators();
   if (cars.size() != elevators.size())
     throw InputError("expected the car floor of " + std::to_string(elevators.size()) +
                      " elevators, got " + std::to_string(cars.size()));
-  const double dz_size = graph_->map().voxel_size().z;
+  const double dz_size = graph.map().voxel_size().z;
+  std::vector<double> waits;
   for (std::size_t e = 0; e < elevators.size(); ++e) {
     const auto& served = elevators[e].floors_served;
     if (std::find(served.begin(), served.end(), cars[e]) == served.end())
       throw InputError("elevator " + elevators[e].id + " does not serve floor " +
                        std::to_string(cars[e]));
-    const int car_z = graph_->map().floor_z(cars[e]);
-    for (std::size_t k = 0; k < elevators[e].stop_z.size(); ++k)
-      wait_travel_[stop_offset_[e] + k] =
-          elevator_travel_time(graph_->config(), (elevators[e].stop_z[k] - car_z) * dz_size);
+    const int car_z = graph.map().floor_z(cars[e]);
+    for (int stop_z : elevators[e].stop_z)
+      waits.push_back(elevator_travel_time(graph.config(), (stop_z - car_z) * dz_size));
   }
+  return waits;
+}
+
+void RouteSearch::begin(const CarFloors& cars) {
+  wait_travel_ = boarding_waits(*graph_, cars);
   if (++generation_ == 0) {  // stamps wrapped: clear them once
     for (auto& layer : layers_) {
-      std::fill(layer->seen.begin(), layer->seen.end(), 0);
+      for (NodeState& state : layer->states) state.seen = 0;
     }
     generation_ = 1;
   }
@@ -81,10 +78,7 @@ int RouteSearch::layer_for(std::uint64_t mask) {
     if (layers_.size() >= 255) throw InputError("too many elevator combinations in one leg");
     auto layer = std::make_unique<Layer>();
     const std::size_t n = static_cast<std::size_t>(graph_->node_count());
-    layer->g.resize(n);
-    layer->parent.resize(n);
-    layer->parent_layer.resize(n);
-    layer->seen.assign(n, 0);
+    layer->states = ZeroedArray<NodeState>(n);
     layers_.push_back(std::move(layer));
   }
   layers_[active_layers_]->mask = mask;
@@ -94,31 +88,24 @@ int RouteSearch::layer_for(std::uint64_t mask) {
 void RouteSearch::run(int start, std::span<const int> goals, int heuristic_goal) {
   const NavGraph& graph = *graph_;
   const bool call_ahead = graph.config().call_ahead;
-  Eigen::Vector3f target = Eigen::Vector3f::Zero();
-  if (heuristic_goal >= 0) target = graph.position(heuristic_goal);
-  auto heuristic = [&](int node) -> double {
-    if (heuristic_goal < 0) return 0.0;
-    const Eigen::Vector3f d = graph.position(node) - target;
-    const double horizontal = std::hypot(d.x(), d.y()), vertical = std::abs(d.z());
-    return std::max({horizontal * inv_horizontal_speed_, vertical * inv_vertical_speed_,
-                     std::hypot(horizontal, vertical) * inv_max_speed_});
-  };
+  const bool informed = heuristic_goal >= 0;
+  if (informed) portal_heuristic_.prepare(heuristic_goal, wait_travel_);
 
   found_.assign(goals.size(), {-1, -1});
   std::size_t remaining = goals.size();
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, Later> queue;
   auto relax = [&](int node, int layer, double g, int parent, int parent_layer) {
     Layer& l = *layers_[layer];
-    if (l.seen[node] == generation_ && l.g[node] <= g) return;
+    NodeState& state = l.states[node];
+    if (state.seen == generation_ && state.g <= g) return;
     if (layer != 0) {  // (node, no elevator ridden) at least as early dominates
-      const Layer& base = *layers_[0];
-      if (base.seen[node] == generation_ && base.g[node] <= g) return;
+      const NodeState& base = layers_[0]->states[node];
+      if (base.seen == generation_ && base.g <= g) return;
     }
-    l.seen[node] = generation_;
-    l.g[node] = g;
-    l.parent[node] = parent;
-    l.parent_layer[node] = static_cast<std::uint8_t>(parent_layer);
-    queue.push({g + heuristic(node), g, node, layer});
+    const double h = informed ? portal_heuristic_(node) : 0.0;
+    if (h == kInf) return;  // even the relaxed graph cannot reach the goal from here
+    state = {g, parent, generation_, static_cast<std::uint8_t>(parent_layer)};
+    queue.push({g + h, g, node, layer});
   };
   relax(start, 0, 0.0, -1, 0);
 
@@ -126,7 +113,7 @@ void RouteSearch::run(int start, std::span<const int> goals, int heuristic_goal)
     const QueueEntry top = queue.top();
     queue.pop();
     Layer* l = layers_[top.layer].get();
-    if (top.g != l->g[top.node]) continue;  // superseded by a shorter g
+    if (top.g != l->states[top.node].g) continue;  // superseded by a shorter g
     ++expanded_;
     for (std::size_t i = 0; i < goals.size(); ++i)
       if (goals[i] == top.node && found_[i].first < 0) {
@@ -158,9 +145,10 @@ RoutePath RouteSearch::path_to(int node, int layer) const {
   while (node >= 0) {
     const Layer& l = *layers_[layer];
     path.nodes.push_back(node);
-    path.times.push_back(l.g[node]);
-    const int parent = l.parent[node];
-    layer = l.parent_layer[node];
+    const NodeState& state = l.states[node];
+    path.times.push_back(state.g);
+    const int parent = state.parent;
+    layer = state.parent_layer;
     node = parent;
   }
   std::reverse(path.nodes.begin(), path.nodes.end());
