@@ -5,11 +5,11 @@
 
 namespace munes::odometry {
 
-void AdaptiveThreshold::add_deviation(const Eigen::Isometry3d& deviation) {
+void AdaptiveThreshold::add_deviation(const Eigen::Isometry3d& deviation, double lever_arm) {
   const double angle = Eigen::AngleAxisd(deviation.linear()).angle();
-  // A rotation by `angle` moves a point at max_range by the chord 2 r sin(a/2).
+  // A rotation by `angle` moves a point at range r by the chord 2 r sin(a/2).
   const double displacement =
-      2.0 * max_range_ * std::sin(angle / 2.0) + deviation.translation().norm();
+      2.0 * lever_arm * std::sin(angle / 2.0) + deviation.translation().norm();
   if (displacement < config_.min_deviation) return;
   sum_squares_ += displacement * displacement;
   ++samples_;

@@ -54,14 +54,38 @@ Scan deskewed_scan(const Scan& input, const std::vector<PointXYZIRT>& points,
   return out;
 }
 
+double rms_range(const std::vector<Eigen::Vector3d>& points) {
+  double sum = 0;
+  for (const Eigen::Vector3d& p : points) sum += p.squaredNorm();
+  return points.empty() ? 0.0 : std::sqrt(sum / points.size());
+}
+
 }  // namespace
 
 LidarOdometry::LidarOdometry(const OdometryConfig& config,
                              std::function<void(const std::string&)> warn)
-    : config_(config),
-      warn_(std::move(warn)),
-      map_(config.map),
-      threshold_(config.threshold, config.preprocessing.max_range) {}
+    : config_(config), warn_(std::move(warn)), map_(config.map), threshold_(config.threshold) {}
+
+LidarOdometry::PreparedScan LidarOdometry::prepare(const std::vector<PointXYZIRT>& cropped,
+                                                   const Eigen::Isometry3d& motion, double dt,
+                                                   double reference_time, bool deskew_points,
+                                                   StageTimes* times) const {
+  Clock::time_point t = Clock::now();
+  PreparedScan out;
+  out.points = deskew_points ? deskew(cropped, motion, dt, reference_time) : positions(cropped);
+  times->deskew += ms_since(t);
+  const double voxel = config_.map.voxel_size;
+  out.frame = voxel_downsample(out.points, voxel * config_.map_voxel_factor);
+  double source_voxel = voxel * config_.registration_voxel_factor;
+  out.source = voxel_downsample(out.frame, source_voxel);
+  while (out.source.size() < config_.min_registration_points &&
+         source_voxel > voxel * config_.map_voxel_factor / 4) {
+    source_voxel /= 2;
+    out.source = voxel_downsample(out.points, source_voxel);
+  }
+  times->downsample += ms_since(t);
+  return out;
+}
 
 void LidarOdometry::warn_once(const std::string& kind, const std::string& message) {
   if (std::find(warned_.begin(), warned_.end(), kind) != warned_.end()) return;
@@ -73,12 +97,14 @@ Eigen::Isometry3d LidarOdometry::predicted_motion(double dt) const {
   // Constant velocity: the last inter-scan motion, rescaled to this gap.
   Eigen::Isometry3d motion = last_motion_dt_ > 0 ? scale_motion(last_motion_, dt / last_motion_dt_)
                                                  : Eigen::Isometry3d::Identity();
-  if (config_.hold_unconstrained_vertical && vertical_unconstrained_) {
-    // Remove the world-vertical part of the predicted translation.
-    Eigen::Vector3d world_step = pose_.linear() * motion.translation();
-    world_step.z() = 0;
-    motion.translation() = pose_.linear().transpose() * world_step;
-  }
+  // The robot climbs at most stairs speed: a larger predicted vertical
+  // velocity is a registration error (a step up) that must not carry on.
+  Eigen::Vector3d world_step = pose_.linear() * motion.translation();
+  const double max_rise = config_.max_vertical_speed * dt;
+  world_step.z() = std::clamp(world_step.z(), -max_rise, max_rise);
+  // Where the geometry leaves z free (a closed lift car), hold the altitude.
+  if (config_.hold_unconstrained_vertical && vertical_unconstrained_) world_step.z() = 0;
+  motion.translation() = pose_.linear().transpose() * world_step;
   return motion;
 }
 
@@ -122,34 +148,42 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
   const Eigen::Isometry3d motion = first ? Eigen::Isometry3d::Identity() : predicted_motion(dt);
   // The internal pose is the sensor's at the middle of the sweep (see
   // deskew() for why); the reported one is at the scan stamp.
-  const bool deskew_points = config_.deskew && scan.has_time;
-  const double reference_time = deskew_points ? sweep_duration(cropped.points) / 2 : 0.0;
-  const std::vector<Eigen::Vector3d> points =
-      deskew_points && !first ? deskew(cropped.points, motion, dt, reference_time)
-                              : positions(cropped.points);
-  step.times.deskew = ms_since(t);
-
-  const double voxel = config_.map.voxel_size;
-  const std::vector<Eigen::Vector3d> frame =
-      voxel_downsample(points, voxel * config_.map_voxel_factor);
-  double source_voxel = voxel * config_.registration_voxel_factor;
-  std::vector<Eigen::Vector3d> source = voxel_downsample(frame, source_voxel);
-  while (source.size() < config_.min_registration_points &&
-         source_voxel > voxel * config_.map_voxel_factor / 4) {
-    source_voxel /= 2;
-    source = voxel_downsample(points, source_voxel);
-  }
-  step.times.downsample = ms_since(t);
-  step.map_points = frame.size();
-  step.registration_points = source.size();
+  const bool deskew_points = config_.deskew && scan.has_time && !first;
+  const double reference_time =
+      config_.deskew && scan.has_time ? sweep_duration(cropped.points) / 2 : 0.0;
+  PreparedScan prepared =
+      prepare(cropped.points, motion, dt, reference_time, deskew_points, &step.times);
+  t = Clock::now();
+  const double first_preparation_ms = step.times.deskew + step.times.downsample;
+  step.map_points = prepared.frame.size();
+  step.registration_points = prepared.source.size();
 
   const Eigen::Isometry3d predicted = pose_ * motion;
   Eigen::Isometry3d pose = predicted;
   if (!first && !map_.empty()) {
     const double sigma = threshold_.sigma();
-    const RegistrationResult reg = register_scan(
-        source, map_, predicted, std::min(3.0 * sigma, config_.max_correspondence_distance),
-        std::max(sigma / 3.0, config_.min_kernel_scale), config_.registration);
+    step.correspondence_distance = std::min(3.0 * sigma, config_.max_correspondence_distance);
+    step.kernel_scale = std::clamp(sigma / 3.0, config_.min_kernel_scale, config_.max_kernel_scale);
+    const AltitudePrior prior{predicted.translation().z(), config_.altitude_prior_weight};
+    RegistrationResult reg =
+        register_scan(prepared.source, map_, predicted, step.correspondence_distance,
+                      step.kernel_scale, config_.registration, prior);
+    // The sweep was deskewed with the predicted motion; where the estimate
+    // differs much (the robot pitching onto a flight of stairs) the points
+    // are bent, so deskew again with the estimated motion and refine.
+    if (deskew_points && !reg.failed) {
+      const Eigen::Isometry3d estimated_motion = pose_.inverse() * reg.pose;
+      const Eigen::Isometry3d change = motion.inverse() * estimated_motion;
+      if (Eigen::AngleAxisd(change.linear()).angle() > config_.redeskew_rotation ||
+          change.translation().norm() > config_.redeskew_translation) {
+        prepared = prepare(cropped.points, estimated_motion, dt, reference_time, true, &step.times);
+        const RegistrationResult refined =
+            register_scan(prepared.source, map_, reg.pose, step.correspondence_distance,
+                          step.kernel_scale, config_.registration, prior);
+        if (!refined.failed) reg = refined;
+        ++summary_.redeskewed;
+      }
+    }
     step.quality = quality_of(reg);
     if (reg.failed) {
       // Nothing to register to: stand still rather than extrapolate.
@@ -159,14 +193,19 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       pose = pose_;
     } else {
       pose = reg.pose;
-      threshold_.add_deviation(predicted.inverse() * pose);
+      threshold_.add_deviation(predicted.inverse() * pose, rms_range(prepared.source));
     }
     if (reg.degeneracy.degenerate()) ++summary_.degenerate;
     if (reg.degeneracy.vertical()) ++summary_.vertical_degenerate;
     vertical_unconstrained_ = reg.degeneracy.vertical();
   }
-  step.times.registration = ms_since(t);
+  // Without the second deskew, counted in its own stages.
+  step.times.registration =
+      ms_since(t) - (step.times.deskew + step.times.downsample - first_preparation_ms);
+  step.predicted = predicted;
+  step.registered = pose;
 
+  const std::vector<Eigen::Vector3d>& frame = prepared.frame;
   std::vector<Eigen::Vector3d> world(frame.size());
   for (std::size_t i = 0; i < frame.size(); ++i) world[i] = pose * frame[i];
   map_.update(world, pose.translation());
@@ -198,7 +237,7 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       k.index = trajectory_.size() - 1;
       k.pose = pose;
       k.stamp = scan.stamp + reference_time;
-      k.scan = deskewed_scan(scan, cropped.points, points);
+      k.scan = deskewed_scan(scan, cropped.points, prepared.points);
       k.scan.stamp = k.stamp;
       k.quality = step.quality;
       keyframes_.push_back(std::move(k));

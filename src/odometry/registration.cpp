@@ -99,7 +99,7 @@ Eigen::Isometry3d apply_increment(const Eigen::Isometry3d& pose, const Vector6d&
 RegistrationResult register_scan(const std::vector<Eigen::Vector3d>& source, const LocalMap& map,
                                  const Eigen::Isometry3d& initial,
                                  double max_correspondence_distance, double kernel_scale,
-                                 const RegistrationConfig& config) {
+                                 const RegistrationConfig& config, const AltitudePrior& prior) {
   RegistrationResult result;
   result.pose = initial;
   result.source_points = source.size();
@@ -121,12 +121,19 @@ RegistrationResult register_scan(const std::vector<Eigen::Vector3d>& source, con
     }
     const Eigen::Isometry3d before = result.pose;
     for (int inner = 0; inner < config.inner_iterations; ++inner) {
-      const NormalEquations eq = build_normal_equations(matches, result.pose, kernel_scale);
+      NormalEquations eq = build_normal_equations(matches, result.pose, kernel_scale);
       const double lever = std::sqrt(eq.lever_squares / eq.weight_sum);
+      // Degeneracy is the scan's own (what the geometry constrains); the
+      // step is solved with the altitude prior added.
+      result.degeneracy =
+          analyze_degeneracy(eq.hessian, eq.weight_sum, lever, config.degeneracy_threshold)
+              .degeneracy;
+      result.rms_residual = std::sqrt(eq.weighted_squares / eq.weight_sum);
+      const double prior_weight = prior.weight * eq.weight_sum;
+      eq.hessian(2, 2) += prior_weight;
+      eq.gradient(2) += prior_weight * (result.pose.translation().z() - prior.altitude);
       const DegeneracyAnalysis analysis =
           analyze_degeneracy(eq.hessian, eq.weight_sum, lever, config.degeneracy_threshold);
-      result.degeneracy = analysis.degeneracy;
-      result.rms_residual = std::sqrt(eq.weighted_squares / eq.weight_sum);
       const Vector6d x = -analysis.constrained_inverse * eq.gradient;
       result.pose = apply_increment(result.pose, x);
       if (x.head<3>().norm() < config.convergence_translation / 10 &&

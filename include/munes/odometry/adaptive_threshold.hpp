@@ -15,17 +15,19 @@ struct AdaptiveThresholdConfig {
 
 class AdaptiveThreshold {
  public:
-  AdaptiveThreshold(const AdaptiveThresholdConfig& config, double max_range)
-      : config_(config), max_range_(max_range) {}
+  explicit AdaptiveThreshold(const AdaptiveThresholdConfig& config) : config_(config) {}
 
-  /// predicted^-1 * registered of the last scan.
-  void add_deviation(const Eigen::Isometry3d& deviation);
+  /// predicted^-1 * registered of the last scan; `lever_arm` is the RMS
+  /// range of its points [m]: a rotation error moves them by about that
+  /// times the angle. (KISS-ICP uses the maximum range, which indoors,
+  /// with points at a few metres, inflates sigma tenfold when the robot
+  /// pitches on stairs, and a loose kernel then locks onto the wrong step.)
+  void add_deviation(const Eigen::Isometry3d& deviation, double lever_arm);
   /// Expected prediction error [m]: correspondences up to 3 sigma count.
   double sigma() const;
 
  private:
   AdaptiveThresholdConfig config_;
-  double max_range_;
   double sum_squares_ = 0;
   std::size_t samples_ = 0;
 };

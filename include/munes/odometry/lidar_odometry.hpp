@@ -31,6 +31,13 @@ struct OdometryConfig {
   /// Floor of the Geman-McClure scale (KISS-ICP uses sigma / 3): below the
   /// range noise the kernel would throw away good matches [m].
   double min_kernel_scale = 0.05;
+  /// Ceiling of the kernel scale [m]: steps are 0.17 m high, a wider kernel
+  /// lets the edges of the wrong step pull.
+  double max_kernel_scale = 0.5;
+  /// Deskew again with the estimated motion when it differs from the
+  /// predicted one by more than this over a scan [rad], [m].
+  double redeskew_rotation = 0.5 * 3.14159265358979 / 180;
+  double redeskew_translation = 0.03;
   /// Cap of the adaptive 3 sigma correspondence distance [m] (the map voxel
   /// caps the search too). 0.25 m lost track on stairs.
   double max_correspondence_distance = 1.0;
@@ -39,6 +46,17 @@ struct OdometryConfig {
   /// lift car) the prediction keeps the altitude instead of extrapolating a
   /// vertical velocity: the barometer, not the LiDAR, sees the ride.
   bool hold_unconstrained_vertical = true;
+  /// Largest vertical speed the prediction extrapolates [m/s]: stairs at
+  /// 0.35 m/s horizontally climb about 0.2 m/s.
+  double max_vertical_speed = 0.3;
+  /// Weight of a prior holding the world altitude at the prediction, as a
+  /// share of the correspondences' total weight. On stairs the treads
+  /// repeat every 0.17 m vertically, so a scan fits the map one step up
+  /// as well as in place (tread points find the next tread's plane); the
+  /// floor, seen only beyond 2.8 m, constrains z about as weakly (its
+  /// normalised eigenvalue is ~0.01), so a prior of that size picks the
+  /// minimum next to the prediction.
+  double altitude_prior_weight = 0.01;
   bool keep_keyframes = true;  ///< store keyframes (with their scans) in memory
 };
 
@@ -54,6 +72,11 @@ struct OdometryStep {
   std::string skip_reason;  ///< when not accepted
   StampedPose pose;         ///< sensor pose at the scan stamp, odometry frame
   RegistrationQuality quality;
+  /// Mid-sweep poses the registration started from and ended at (for
+  /// diagnosis: their difference is the prediction error).
+  Eigen::Isometry3d predicted = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d registered = Eigen::Isometry3d::Identity();
+  double correspondence_distance = 0, kernel_scale = 0;  ///< used by the registration [m]
   bool keyframe = false;
   std::size_t input_points = 0, cropped_points = 0, map_points = 0, registration_points = 0;
   StageTimes times;
@@ -62,6 +85,7 @@ struct OdometryStep {
 struct OdometrySummary {
   std::size_t scans = 0, accepted = 0, skipped = 0, keyframes = 0;
   std::size_t degenerate = 0, vertical_degenerate = 0, failed = 0;
+  std::size_t redeskewed = 0;  ///< scans deskewed a second time
   std::size_t non_finite_points = 0;
   double path_length_m = 0;
   double total_ms = 0;
@@ -85,6 +109,13 @@ class LidarOdometry {
   const OdometryConfig& config() const { return config_; }
 
  private:
+  /// A scan deskewed with `motion` and its two voxel grids.
+  struct PreparedScan {
+    std::vector<Eigen::Vector3d> points, frame, source;
+  };
+  PreparedScan prepare(const std::vector<PointXYZIRT>& cropped, const Eigen::Isometry3d& motion,
+                       double dt, double reference_time, bool deskew_points,
+                       StageTimes* times) const;
   void warn_once(const std::string& kind, const std::string& message);
   Eigen::Isometry3d predicted_motion(double dt) const;
 

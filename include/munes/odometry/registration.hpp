@@ -24,6 +24,13 @@ struct RegistrationConfig {
   std::size_t min_correspondences = 30;
 };
 
+/// A soft pull of the sensor's world z towards `altitude`, weighted as a
+/// share of the correspondences' total weight (0: none).
+struct AltitudePrior {
+  double altitude = 0;
+  double weight = 0;
+};
+
 struct RegistrationResult {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< sensor in the map frame
   int iterations = 0;                                      ///< correspondence searches
@@ -42,6 +49,7 @@ struct RegistrationResult {
 RegistrationResult register_scan(const std::vector<Eigen::Vector3d>& source, const LocalMap& map,
                                  const Eigen::Isometry3d& initial,
                                  double max_correspondence_distance, double kernel_scale,
-                                 const RegistrationConfig& config = {});
+                                 const RegistrationConfig& config = {},
+                                 const AltitudePrior& prior = {});
 
 }  // namespace munes::odometry
