@@ -93,6 +93,22 @@ void LidarOdometry::warn_once(const std::string& kind, const std::string& messag
   if (warn_) warn_(message);
 }
 
+void LidarOdometry::update_enclosure(const Scan& scan, OdometryStep* step) {
+  const double msd = baro::mean_squared_distance(scan, config_.enclosure);
+  const bool was = enclosed_;
+  if (!std::isnan(msd))
+    enclosed_ = enclosed_ ? msd <= config_.enclosure.exit_threshold_m2
+                          : msd < config_.enclosure.enter_threshold_m2;
+  if (enclosed_ && !was) enclosed_since_ = scan.stamp;
+  if (was && !enclosed_ && scan.stamp - enclosed_since_ >= config_.enclosure.min_duration_s) {
+    map_.clear();
+    step->map_restart = true;
+    ++summary_.map_restarts;
+  }
+  step->enclosed = enclosed_;
+  if (enclosed_) ++summary_.enclosed;
+}
+
 Eigen::Isometry3d LidarOdometry::predicted_motion(double dt) const {
   // Constant velocity: the last inter-scan motion, rescaled to this gap.
   Eigen::Isometry3d motion = last_motion_dt_ > 0 ? scale_motion(last_motion_, dt / last_motion_dt_)
@@ -158,9 +174,10 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
   step.map_points = prepared.frame.size();
   step.registration_points = prepared.source.size();
 
-  const Eigen::Isometry3d predicted = pose_ * motion;
+  if (config_.hold_in_enclosure) update_enclosure(scan, &step);
+  const Eigen::Isometry3d predicted = step.enclosed ? pose_ : pose_ * motion;
   Eigen::Isometry3d pose = predicted;
-  if (!first && !map_.empty()) {
+  if (!first && !map_.empty() && !step.enclosed) {
     const double sigma = threshold_.sigma();
     step.correspondence_distance = std::min(3.0 * sigma, config_.max_correspondence_distance);
     step.kernel_scale = std::clamp(sigma / 3.0, config_.min_kernel_scale, config_.max_kernel_scale);
@@ -206,9 +223,11 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
   step.registered = pose;
 
   const std::vector<Eigen::Vector3d>& frame = prepared.frame;
-  std::vector<Eigen::Vector3d> world(frame.size());
-  for (std::size_t i = 0; i < frame.size(); ++i) world[i] = pose * frame[i];
-  map_.update(world, pose.translation());
+  if (!step.enclosed) {
+    std::vector<Eigen::Vector3d> world(frame.size());
+    for (std::size_t i = 0; i < frame.size(); ++i) world[i] = pose * frame[i];
+    map_.update(world, pose.translation());
+  }
   step.times.map_update = ms_since(t);
 
   if (!first) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "munes/baro/elevator_ride.hpp"
 #include "munes/core/types.hpp"
 #include "munes/odometry/adaptive_threshold.hpp"
 #include "munes/odometry/keyframe.hpp"
@@ -57,6 +58,18 @@ struct OdometryConfig {
   /// normalised eigenvalue is ~0.01), so a prior of that size picks the
   /// minimum next to the prediction.
   double altitude_prior_weight = 0.01;
+  /// A closed lift car, detected as in the paper by the mean squared point
+  /// distance (include/munes/baro/elevator_ride.hpp): below
+  /// `enter_threshold_m2` until above `exit_threshold_m2`. Inside, the
+  /// LiDAR sees only the car, which moves with the robot, and the closing
+  /// doors cover what the map holds of the corridor (tower5: an 11 deg roll
+  /// error as they closed): the pose is held and the map left alone. When
+  /// the doors open after a stay of `min_duration_s` or more, the corridor
+  /// may be another floor's, which matched to the old floor's map pulls
+  /// the pose: the map is rebuilt from the new scans, the pose kept (the
+  /// barometer supplies the height change).
+  bool hold_in_enclosure = true;
+  baro::ElevatorRideConfig enclosure;
   bool keep_keyframes = true;  ///< store keyframes (with their scans) in memory
 };
 
@@ -78,6 +91,8 @@ struct OdometryStep {
   Eigen::Isometry3d registered = Eigen::Isometry3d::Identity();
   double correspondence_distance = 0, kernel_scale = 0;  ///< used by the registration [m]
   bool keyframe = false;
+  bool enclosed = false;     ///< judged inside a closed lift car: pose held
+  bool map_restart = false;  ///< the local map was rebuilt from this scan
   std::size_t input_points = 0, cropped_points = 0, map_points = 0, registration_points = 0;
   StageTimes times;
 };
@@ -85,7 +100,9 @@ struct OdometryStep {
 struct OdometrySummary {
   std::size_t scans = 0, accepted = 0, skipped = 0, keyframes = 0;
   std::size_t degenerate = 0, vertical_degenerate = 0, failed = 0;
-  std::size_t redeskewed = 0;  ///< scans deskewed a second time
+  std::size_t redeskewed = 0;    ///< scans deskewed a second time
+  std::size_t enclosed = 0;      ///< scans inside a closed car (pose held)
+  std::size_t map_restarts = 0;  ///< after leaving an enclosure
   std::size_t non_finite_points = 0;
   double path_length_m = 0;
   double total_ms = 0;
@@ -118,6 +135,9 @@ class LidarOdometry {
                        StageTimes* times) const;
   void warn_once(const std::string& kind, const std::string& message);
   Eigen::Isometry3d predicted_motion(double dt) const;
+  /// Judges whether the scan is inside a closed car; restarts the map on
+  /// leaving one after a ride-long stay.
+  void update_enclosure(const Scan& scan, OdometryStep* step);
 
   OdometryConfig config_;
   std::function<void(const std::string&)> warn_;
@@ -132,6 +152,8 @@ class LidarOdometry {
   double last_motion_dt_ = 0;
   double last_stamp_ = 0;
   bool vertical_unconstrained_ = false;
+  bool enclosed_ = false;
+  double enclosed_since_ = 0;
   Eigen::Isometry3d last_keyframe_pose_ = Eigen::Isometry3d::Identity();
 };
 
