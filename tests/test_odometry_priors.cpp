@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "munes/odometry/adaptive_threshold.hpp"
+#include "munes/odometry/lidar_odometry.hpp"
 #include "munes/odometry/preprocessing.hpp"
 #include "munes/odometry/registration.hpp"
 #include "munes/sim/building.hpp"
@@ -18,15 +19,28 @@ using namespace munes::odometry;
 namespace {
 
 /// A closed 1.6 x 1.4 m lift car: from its centre the VLP-16 sees only walls.
+sim::RayCaster box_of(double x, double y) {
+  return sim::RayCaster(sim::build_geometry(sim::parse_building_yaml(
+                                                "name: box\n"
+                                                "floors: {count: 1, lowest: 0, height: 3.0, "
+                                                "slab_thickness: 0.2}\n"
+                                                "footprint: [0, 0, " +
+                                                    std::to_string(x) + ", " + std::to_string(y) +
+                                                    "]\n"
+                                                    "wall_thickness: 0.1\n",
+                                                "box test"))
+                            .solids);
+}
+
+Scan still_scan(const sim::RayCaster& caster, const Eigen::Isometry3d& at, double stamp) {
+  sim::Vlp16Config c;
+  c.azimuth_step_deg = 0.4;
+  return sim::simulate_vlp16_scan(
+      caster, c, stamp, [&](double) { return at; }, [](double, sim::DynamicBoxes&) {}, 3);
+}
+
 struct CarScene {
-  sim::RayCaster caster{sim::build_geometry(sim::parse_building_yaml(R"(
-name: car
-floors: {count: 1, lowest: 0, height: 3.0, slab_thickness: 0.2}
-footprint: [0, 0, 1.8, 1.6]
-wall_thickness: 0.1
-)",
-                                                                     "car test"))
-                            .solids};
+  sim::RayCaster caster = box_of(1.8, 1.6);
   Eigen::Isometry3d at = Eigen::Translation3d(0.9, 0.8, 1.4) * Eigen::Isometry3d::Identity();
   LocalMap map;
   std::vector<Eigen::Vector3d> source;
@@ -80,4 +94,37 @@ TEST(AdaptiveThreshold, RotationCountsAsTheChordAtThePointsRange) {
   threshold.add_deviation(Eigen::Isometry3d(Eigen::Translation3d(0.2, 0, 0)), 4.0);
   const double first = 2 * 4.0 * std::sin(angle / 2) + 0.05;
   EXPECT_NEAR(threshold.sigma(), std::sqrt((first * first + 0.04) / 2), 1e-12);
+}
+
+TEST(Enclosure, PoseIsHeldInAClosedCarAndTheMapRebuiltWhenItOpensAfterARide) {
+  const CarScene car;
+  const sim::RayCaster corridor = box_of(12, 2.4);
+  LidarOdometry odometry;
+  // 6 s in the car (it rides, but the scans cannot tell), then a corridor.
+  OdometryStep step;
+  for (int i = 0; i <= 60; ++i) {
+    step = odometry.process(still_scan(car.caster, car.at, 0.1 * i));
+    ASSERT_TRUE(step.accepted);
+    EXPECT_TRUE(step.enclosed) << i;
+    EXPECT_EQ(step.pose.position, odometry.trajectory().front().position) << i;
+  }
+  const Eigen::Isometry3d out = Eigen::Translation3d(6, 1.2, 0.75) * Eigen::Isometry3d::Identity();
+  step = odometry.process(still_scan(corridor, out, 6.1));
+  EXPECT_FALSE(step.enclosed);
+  EXPECT_TRUE(step.map_restart);
+  EXPECT_EQ(odometry.summary().map_restarts, 1u);
+  EXPECT_EQ(odometry.summary().enclosed, 61u);
+}
+
+TEST(Enclosure, AShortStayKeepsTheMap) {
+  const CarScene car;
+  const sim::RayCaster corridor = box_of(12, 2.4);
+  const Eigen::Isometry3d out = Eigen::Translation3d(6, 1.2, 0.75) * Eigen::Isometry3d::Identity();
+  LidarOdometry odometry;
+  odometry.process(still_scan(corridor, out, 0));
+  for (int i = 1; i <= 10; ++i)
+    EXPECT_TRUE(odometry.process(still_scan(car.caster, car.at, 0.1 * i)).enclosed);
+  const OdometryStep step = odometry.process(still_scan(corridor, out, 1.1));
+  EXPECT_FALSE(step.enclosed);
+  EXPECT_FALSE(step.map_restart);
 }
