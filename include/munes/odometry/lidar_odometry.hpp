@@ -59,17 +59,19 @@ struct OdometryConfig {
   /// minimum next to the prediction.
   double altitude_prior_weight = 0.01;
   /// A closed lift car, detected as in the paper by the mean squared point
-  /// distance (include/munes/baro/elevator_ride.hpp): below
-  /// `enter_threshold_m2` until above `exit_threshold_m2`. Inside, the
-  /// LiDAR sees only the car, which moves with the robot, and the closing
-  /// doors cover what the map holds of the corridor (tower5: an 11 deg roll
-  /// error as they closed): the pose is held and the map left alone. When
-  /// the doors open after a stay of `min_duration_s` or more, the corridor
-  /// may be another floor's, which matched to the old floor's map pulls
-  /// the pose: the map is rebuilt from the new scans, the pose kept (the
-  /// barometer supplies the height change).
+  /// distance (include/munes/baro/elevator_ride.hpp), but tighter: the
+  /// paper's 2.5 m^2 with its 4 s minimum decides rides afterwards, while
+  /// holding the pose must start at once, and stair landings come down to
+  /// 1.4 m^2 (a 1.6 x 1.4 m car is 0.7 m^2). Below `enter` until above
+  /// `exit`, the LiDAR sees only the car, which moves with the robot, and
+  /// the closing doors cover what the map holds of the corridor (tower5: an
+  /// 11 deg roll error as they closed): the pose is held and the map left
+  /// alone. When the doors open after `min_duration_s` or more, the
+  /// corridor may be another floor's, which matched to the old floor's map
+  /// pulls the pose: the map is rebuilt from the new scans, the pose kept
+  /// (the barometer supplies the height change).
   bool hold_in_enclosure = true;
-  baro::ElevatorRideConfig enclosure;
+  baro::ElevatorRideConfig enclosure{1.0, 2.5, 4.0};
   bool keep_keyframes = true;  ///< store keyframes (with their scans) in memory
 };
 
