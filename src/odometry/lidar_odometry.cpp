@@ -185,6 +185,23 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     RegistrationResult reg =
         register_scan(prepared.source, map_, predicted, step.correspondence_distance,
                       step.kernel_scale, config_.registration, prior);
+    // A tight kernel cannot follow a motion far from the prediction (an
+    // in-place turn starting: 6 deg a scan moves points 5 m off by 0.5 m;
+    // tower5 lost 90 deg of yaw so). When the search did not settle, try
+    // again with a wide kernel and search from the prediction, refine with
+    // the tight one, and keep whichever matches more points.
+    if (!reg.failed && !reg.converged) {
+      const RegistrationResult wide = register_scan(
+          prepared.source, map_, predicted, config_.max_correspondence_distance,
+          config_.wide_kernel_factor * step.kernel_scale, config_.registration, prior);
+      if (!wide.failed) {
+        const RegistrationResult refined =
+            register_scan(prepared.source, map_, wide.pose, step.correspondence_distance,
+                          step.kernel_scale, config_.registration, prior);
+        if (!refined.failed && refined.correspondences > reg.correspondences) reg = refined;
+      }
+      ++summary_.widened;
+    }
     // The sweep was deskewed with the predicted motion; where the estimate
     // differs much (the robot pitching onto a flight of stairs) the points
     // are bent, so deskew again with the estimated motion and refine.

@@ -39,6 +39,9 @@ struct OdometryConfig {
   /// predicted one by more than this over a scan [rad], [m].
   double redeskew_rotation = 0.5 * 3.14159265358979 / 180;
   double redeskew_translation = 0.03;
+  /// A registration that does not converge is tried again with the kernel
+  /// this many times wider and the search at max_correspondence_distance.
+  double wide_kernel_factor = 4;
   /// Cap of the adaptive 3 sigma correspondence distance [m] (the map voxel
   /// caps the search too). 0.25 m lost track on stairs.
   double max_correspondence_distance = 1.0;
@@ -103,6 +106,7 @@ struct OdometrySummary {
   std::size_t scans = 0, accepted = 0, skipped = 0, keyframes = 0;
   std::size_t degenerate = 0, vertical_degenerate = 0, failed = 0;
   std::size_t redeskewed = 0;    ///< scans deskewed a second time
+  std::size_t widened = 0;       ///< scans registered again with a wide kernel
   std::size_t enclosed = 0;      ///< scans inside a closed car (pose held)
   std::size_t map_restarts = 0;  ///< after leaving an enclosure
   std::size_t non_finite_points = 0;
