@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -76,7 +77,9 @@ TEST(ElevatorRide, SimulatedRideIsFoundAndCoversTheCarMotion) {
 }
 
 TEST(ElevatorRide, BaroCommandUsesTheScansOfABag) {
-  const std::string out = (std::filesystem::temp_directory_path() / "munes_baro_lidar").string();
+  const std::string out = (std::filesystem::temp_directory_path() /
+                           ("munes_baro_lidar_" + std::to_string(::getpid())))
+                              .string();
   std::filesystem::remove_all(out);
   auto r = munes::test::run_cli(
       "simulate --scenario tour --building building1 --seed 3 "

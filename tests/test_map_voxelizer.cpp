@@ -1,6 +1,7 @@
 // The navigation map of a map folder, built from building1's simulated tour
 // at the true poses, against the building spec it was scanned in.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -53,7 +54,7 @@ const voxel::NavigationMap& tour_navigation() {
 
 std::string tour_folder() {
   static const std::string dir = [] {
-    const fs::path d = fs::temp_directory_path() / "munes_test_map_voxelizer" / "map";
+    const fs::path d = fs::temp_directory_path() / ("munes_test_map_voxelizer_" + std::to_string(::getpid())) / "map";
     io::write_map_folder(d.string(), tour_map());
     return d.string();
   }();
@@ -180,7 +181,7 @@ TEST(MapVoxelizer, PlanOnTheMapFolderMatchesTheBuildingSpec) {
 }
 
 TEST(MapVoxelizer, MissingOrMalformedFolderIsOneLineNamingTheFile) {
-  const fs::path bad = fs::temp_directory_path() / "munes_test_map_voxelizer" / "bad";
+  const fs::path bad = fs::temp_directory_path() / ("munes_test_map_voxelizer_" + std::to_string(::getpid())) / "bad";
   fs::remove_all(bad);
   fs::create_directories(bad);
   for (const char* f : {"map.pcd", "ground.pcd", "trajectory.tum", "elevators.json", "floors.json"})
