@@ -20,10 +20,6 @@ namespace munes::cli {
 
 namespace {
 
-void write_text(const std::string& path, const std::string& text) {
-  io::write_file_atomically(path, [&](std::ostream& out) { out << text; });
-}
-
 sim::SimulationConfig to_config(const SimulateOptions& o) {
   sim::SimulationConfig c;
   c.scenario = o.scenario;
@@ -90,8 +86,8 @@ Summary simulate_to_folder(const SimulateOptions& o) {
   const sim::SimulationResult r = sim::simulate(spec, cfg, sink);
   bag.close();
   io::write_tum(o.out + "/groundtruth.tum", r.ground_truth);
-  write_text(o.out + "/segments.json", sim::segments_json(spec, cfg, r));
-  write_text(o.out + "/building.yaml", sim::building_to_yaml(spec));
+  io::write_file_atomically(o.out + "/segments.json", sim::segments_json(spec, cfg, r));
+  io::write_file_atomically(o.out + "/building.yaml", sim::building_to_yaml(spec));
   if (map) io::write_map_folder(o.map_out, map->finish(r));
   Summary s;
   s.duration = r.motion.duration;

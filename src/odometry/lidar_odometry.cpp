@@ -18,14 +18,6 @@ double ms_since(Clock::time_point& t) {
   return ms;
 }
 
-StampedPose stamped(double stamp, const Eigen::Isometry3d& T) {
-  StampedPose p;
-  p.stamp = stamp;
-  p.position = T.translation();
-  p.orientation = Eigen::Quaterniond(T.linear()).normalized();
-  return p;
-}
-
 RegistrationQuality quality_of(const RegistrationResult& r) {
   RegistrationQuality q;
   q.correspondences = r.correspondences;
@@ -260,7 +252,7 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
           ? pose * scale_motion(last_motion_, -reference_time / last_motion_dt_)
           : pose;
   step.accepted = true;
-  step.pose = stamped(scan.stamp, at_stamp);
+  step.pose = StampedPose::from_isometry(scan.stamp, at_stamp);
   trajectory_.push_back(step.pose);
   ++summary_.accepted;
 

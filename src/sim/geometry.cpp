@@ -238,6 +238,28 @@ Box ElevatorLayout::moving_bounds(double lowest_z, double highest_z) const {
   return b;
 }
 
+namespace {
+template <typename Layouts>
+std::vector<std::size_t> linking(const Layouts& items, int a, int b) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const auto& f = items[i].floors;
+    if (std::count(f.begin(), f.end(), a) && std::count(f.begin(), f.end(), b)) out.push_back(i);
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<std::size_t> stairwells_linking(const BuildingGeometry& g, int a, int b) {
+  if (std::abs(a - b) != 1) return {};
+  return linking(g.stairwells, a, b);
+}
+
+std::vector<std::size_t> elevators_linking(const BuildingGeometry& g, int a, int b) {
+  if (a == b) return {};
+  return linking(g.elevators, a, b);
+}
+
 BuildingGeometry build_geometry(const BuildingSpec& spec) {
   BuildingGeometry g;
   auto& out = g.solids;

@@ -76,17 +76,16 @@ namespace {
 
 /// The stairwell or elevator a step uses: the one named, or the first that
 /// links the two floors.
+/// The stairwell or elevator a step uses: the one named, or the first of
+/// those that link the two floors.
 template <typename Layouts>
-std::optional<size_t> connector(const Layouts& items, const RouteStep& st, int from,
-                                const std::string& where, const char* what) {
-  for (size_t k = 0; k < items.size(); ++k) {
-    const auto& fl = items[k].floors;
-    const bool links =
-        std::count(fl.begin(), fl.end(), from) && std::count(fl.begin(), fl.end(), st.to_floor);
-    if (st.via.empty() ? links : items[k].spec->name == st.via) return k;
-  }
-  if (!st.via.empty()) throw InputError(where + "no " + what + " named '" + st.via + "'");
-  return std::nullopt;
+std::optional<size_t> connector(const Layouts& items, const std::vector<size_t>& linking,
+                                const RouteStep& st, const std::string& where, const char* what) {
+  if (st.via.empty())
+    return linking.empty() ? std::nullopt : std::optional<size_t>(linking.front());
+  for (size_t k = 0; k < items.size(); ++k)
+    if (items[k].spec->name == st.via) return k;
+  throw InputError(where + "no " + what + " named '" + st.via + "'");
 }
 
 }  // namespace
@@ -116,14 +115,16 @@ Motion plan_route(const BuildingSpec& spec, const BuildingGeometry& geo, const R
         mb.pause(st.seconds);
         break;
       case RouteStep::Kind::Stairs: {
-        const auto k = connector(geo.stairwells, st, mb.floor(), where, "stairwell");
+        const auto k = connector(geo.stairwells, stairwells_linking(geo, mb.floor(), st.to_floor),
+                                 st, where, "stairwell");
         if (!k || !mb.take_stairs(*k, st.to_floor))
           throw InputError(where + "no stairs between floors " + floors +
                            " (stairs go one storey at a time)");
         break;
       }
       case RouteStep::Kind::Elevator: {
-        const auto k = connector(geo.elevators, st, mb.floor(), where, "elevator");
+        const auto k = connector(geo.elevators, elevators_linking(geo, mb.floor(), st.to_floor), st,
+                                 where, "elevator");
         if (!k || !mb.ride_elevator(*k, st.to_floor))
           throw InputError(where + "no elevator serves floors " + floors);
         break;

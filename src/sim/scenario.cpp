@@ -74,24 +74,11 @@ class Planner {
   void hop(MotionBuilder& mb, int to, bool prefer_stairs) {
     for (int pass = 0; pass < 2; ++pass) {
       const bool stairs = (pass == 0) == prefer_stairs;
-      if (stairs) {
-        std::vector<size_t> ok;
-        for (size_t i = 0; i < geo_.stairwells.size(); ++i) {
-          const auto& f = geo_.stairwells[i].floors;
-          if (std::abs(to - mb.floor()) == 1 && std::count(f.begin(), f.end(), to) &&
-              std::count(f.begin(), f.end(), mb.floor()))
-            ok.push_back(i);
-        }
-        if (!ok.empty() && mb.take_stairs(ok[pick(ok.size())], to)) return;
-      } else {
-        std::vector<size_t> ok;
-        for (size_t i = 0; i < geo_.elevators.size(); ++i) {
-          const auto& f = geo_.elevators[i].floors;
-          if (std::count(f.begin(), f.end(), to) && std::count(f.begin(), f.end(), mb.floor()))
-            ok.push_back(i);
-        }
-        if (!ok.empty() && mb.ride_elevator(ok[pick(ok.size())], to)) return;
-      }
+      const std::vector<size_t> ok = stairs ? stairwells_linking(geo_, mb.floor(), to)
+                                            : elevators_linking(geo_, mb.floor(), to);
+      if (ok.empty()) continue;
+      const size_t k = ok[pick(ok.size())];
+      if (stairs ? mb.take_stairs(k, to) : mb.ride_elevator(k, to)) return;
     }
     throw InputError("building '" + spec_.name + "': no stairs or elevator from floor " +
                      std::to_string(mb.floor()) + " to floor " + std::to_string(to));

@@ -51,12 +51,8 @@ SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& cfg,
   const double dt_gt = 1.0 / cfg.ground_truth_rate_hz;
   for (long k = 0;; ++k) {
     const double t = std::min(k * dt_gt, m.duration);
-    const Eigen::Isometry3d T = sensor_pose(m, cfg.mount, t);
-    StampedPose p;
-    p.stamp = cfg.epoch + t;
-    p.position = T.translation();
-    p.orientation = Eigen::Quaterniond(T.linear()).normalized();
-    res.ground_truth.push_back(p);
+    res.ground_truth.push_back(
+        StampedPose::from_isometry(cfg.epoch + t, sensor_pose(m, cfg.mount, t)));
     if (t >= m.duration) break;
   }
 

@@ -34,11 +34,7 @@ void TrueMapBuilder::add(const Scan& scan,
         Eigen::AngleAxisd(d.linear()).angle() < cfg_.keyframe_angle_deg * M_PI / 180)
       return;
   }
-  StampedPose kf;
-  kf.stamp = scan.stamp;
-  kf.position = T0.translation();
-  kf.orientation = Eigen::Quaterniond(T0.linear()).normalized();
-  keyframes_.push_back(kf);
+  keyframes_.push_back(StampedPose::from_isometry(scan.stamp, T0));
   const double base_z = T0.translation().z() - sim_.mount.translation().z();
   const int floor = floor_of(base_z);
   for (const PointXYZIRT& p : scan.points) {

@@ -38,6 +38,14 @@ struct StampedPose {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 
+  static StampedPose from_isometry(double stamp, const Eigen::Isometry3d& T) {
+    StampedPose p;
+    p.stamp = stamp;
+    p.position = T.translation();
+    p.orientation = Eigen::Quaterniond(T.linear()).normalized();
+    return p;
+  }
+
   Eigen::Isometry3d isometry() const {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = orientation.normalized().toRotationMatrix();

@@ -80,6 +80,11 @@ struct BuildingGeometry {
   std::vector<ElevatorLayout> elevators;
 };
 
+/// Stairwells that link floors a and b (adjacent floors only).
+std::vector<std::size_t> stairwells_linking(const BuildingGeometry& geometry, int a, int b);
+/// Elevators that serve both floors a and b.
+std::vector<std::size_t> elevators_linking(const BuildingGeometry& geometry, int a, int b);
+
 /// Builds the static solids and layouts. The spec must outlive the result.
 BuildingGeometry build_geometry(const BuildingSpec& spec);
 
