@@ -53,20 +53,17 @@ TEST(Degeneracy, CorridorIsFlaggedAlongItsAxisAndKeepsThePrediction) {
   const Eigen::Isometry3d b = Eigen::Translation3d(moved) * a;
 
   LocalMap map;
-  // Cropped at 15 m: with 60 m, plane fits of the sparse far rings tilt
-  // enough to hide the degeneracy (see RegistrationConfig).
-  map.update(voxel_downsample(in_world(a, scan_points(caster, a, 15)), 0.15), a.translation());
-  const std::vector<Eigen::Vector3d> source = voxel_downsample(scan_points(caster, b, 15), 0.3);
+  map.update(voxel_downsample(in_world(a, scan_points(caster, a)), 0.15), a.translation());
+  const std::vector<Eigen::Vector3d> source = voxel_downsample(scan_points(caster, b), 0.3);
   // The prediction says 0.1 m along the corridor and nothing else.
   const Eigen::Isometry3d predicted = Eigen::Translation3d(0.1, 0, 0) * a;
-  // Known weakness: the along-axis eigenvalue comes out near 0.007, not ~0
-  // (tilted far plane fits), above the default threshold 0.002 that keeps
-  // rooms unflagged. The mechanism is tested here at threshold 0.01.
-  RegistrationConfig config;
-  config.degeneracy_threshold = 0.01;
-  const RegistrationResult r = register_scan(source, map, predicted, 0.5, 0.05, config);
+  // Full range, default threshold: plane fits through one ring's line on
+  // the far floor once tilted at random and pretended to constrain the
+  // axis (eigenvalue 0.007); such lines now get no plane
+  // (LocalMapConfig::min_plane_spread).
+  const RegistrationResult r = register_scan(source, map, predicted, 0.5, 0.05);
   ASSERT_FALSE(r.failed);
-  EXPECT_LT(r.degeneracy.weakest(), 0.01);
+  EXPECT_LT(r.degeneracy.weakest(), RegistrationConfig{}.degeneracy_threshold);
   ASSERT_TRUE(r.degeneracy.degenerate()) << r.degeneracy.eigenvalues.transpose();
   ASSERT_EQ(r.degeneracy.directions.size(), 1u);
   // The unconstrained direction is translation along x.

@@ -72,7 +72,7 @@ TEST(AltitudePrior, HoldsZWhereTheGeometryDoesNotAndLeavesTheRestToIt) {
 
   const AltitudePrior prior{scene.at.translation().z(), 0.01};
   const RegistrationResult held =
-      register_scan(scene.source, scene.map, predicted, 0.5, 0.05, {}, prior);
+      register_scan(scene.source, scene.map, predicted, 0.5, 0.05, {}, {.altitude = prior});
   ASSERT_FALSE(held.failed);
   EXPECT_TRUE(held.degeneracy.vertical());  // reported from the scan alone
   EXPECT_NEAR(held.pose.translation().z(), scene.at.translation().z(), 3e-3);  // from 0.12 m

@@ -167,16 +167,37 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
   step.registration_points = prepared.source.size();
 
   if (config_.hold_in_enclosure) update_enclosure(scan, &step);
+  if (first && config_.level_prior_weight > 0) {
+    // Start gravity-aligned where a floor is seen: z of the odometry frame
+    // is then up, and the level prior does not pull the first scans over.
+    const std::optional<GroundPlane> ground =
+        fit_ground_plane(prepared.frame, pose_.linear(), config_.ground);
+    if (ground)
+      pose_.linear() = Eigen::Quaterniond::FromTwoVectors(ground->normal, Eigen::Vector3d::UnitZ())
+                           .toRotationMatrix();
+  }
   const Eigen::Isometry3d predicted = step.enclosed ? pose_ : pose_ * motion;
   Eigen::Isometry3d pose = predicted;
   if (!first && !map_.empty() && !step.enclosed) {
     const double sigma = threshold_.sigma();
     step.correspondence_distance = std::min(3.0 * sigma, config_.max_correspondence_distance);
     step.kernel_scale = std::clamp(sigma / 3.0, config_.min_kernel_scale, config_.max_kernel_scale);
-    const AltitudePrior prior{predicted.translation().z(), config_.altitude_prior_weight};
+    RegistrationPriors priors;
+    priors.altitude = {predicted.translation().z(), config_.altitude_prior_weight};
+    const auto level_of = [&](const PreparedScan& p) {
+      const std::optional<GroundPlane> ground =
+          config_.level_prior_weight > 0
+              ? fit_ground_plane(p.frame, predicted.linear(), config_.ground)
+              : std::nullopt;
+      if (!ground) return LevelPrior{};
+      // A small patch (the floor at the foot of a flight) tilts more.
+      const double share = std::min(1.0, std::pow(ground->spread / config_.level_full_spread, 2));
+      return LevelPrior{ground->normal, config_.level_prior_weight * share};
+    };
+    priors.level = level_of(prepared);
     RegistrationResult reg =
         register_scan(prepared.source, map_, predicted, step.correspondence_distance,
-                      step.kernel_scale, config_.registration, prior);
+                      step.kernel_scale, config_.registration, priors);
     // A tight kernel cannot follow a motion far from the prediction (an
     // in-place turn starting: 6 deg a scan moves points 5 m off by 0.5 m;
     // tower5 lost 90 deg of yaw so). When the search did not settle, try
@@ -185,15 +206,41 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     if (!reg.failed && !reg.converged) {
       const RegistrationResult wide = register_scan(
           prepared.source, map_, predicted, config_.max_correspondence_distance,
-          config_.wide_kernel_factor * step.kernel_scale, config_.registration, prior);
+          config_.wide_kernel_factor * step.kernel_scale, config_.registration, priors);
       if (!wide.failed) {
         const RegistrationResult refined =
             register_scan(prepared.source, map_, wide.pose, step.correspondence_distance,
-                          step.kernel_scale, config_.registration, prior);
+                          step.kernel_scale, config_.registration, priors);
         if (!refined.failed && refined.correspondences > reg.correspondences) reg = refined;
       }
       ++summary_.widened;
     }
+    // A robot does not jump: a position more than half a maximum
+    // acceleration times dt^2 from the constant-velocity prediction is a
+    // wrong minimum (one tread up or down on stairs; campus: 0.53 m in one
+    // scan in a doorway, where two jambs 0.45 m away slide onto each other).
+    // Register again with the position pinned to the prediction: rotation
+    // and the well-constrained rest still come from the scan.
+    const auto reject_jump = [&](RegistrationResult& r) {
+      if (r.failed || config_.max_jump_acceleration <= 0) return;
+      const double gate = 0.5 * config_.max_jump_acceleration * dt * dt;
+      const Eigen::Vector3d jump = r.pose.translation() - predicted.translation();
+      if (jump.norm() <= gate) return;
+      // Where the scan constrains the jump's direction well (the floor
+      // after a flight, correcting z), the jump is a correction, not a
+      // wrong minimum: keep it.
+      const Eigen::Vector3d u = jump.normalized();
+      if (u.dot(r.translation_information * u) >= config_.jump_trusted_information) return;
+      RegistrationPriors pinned = priors;
+      pinned.position = {predicted.translation(), config_.jump_prior_weight};
+      const RegistrationResult again =
+          register_scan(prepared.source, map_, predicted, step.correspondence_distance,
+                        step.kernel_scale, config_.registration, pinned);
+      if (!again.failed) r = again;
+      if (!step.jump_rejected) ++summary_.jumps_rejected;
+      step.jump_rejected = true;
+    };
+    reject_jump(reg);
     // The sweep was deskewed with the predicted motion; where the estimate
     // differs much (the robot pitching onto a flight of stairs) the points
     // are bent, so deskew again with the estimated motion and refine.
@@ -203,14 +250,18 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       if (Eigen::AngleAxisd(change.linear()).angle() > config_.redeskew_rotation ||
           change.translation().norm() > config_.redeskew_translation) {
         prepared = prepare(cropped.points, estimated_motion, dt, reference_time, true, &step.times);
+        priors.level = level_of(prepared);
         const RegistrationResult refined =
             register_scan(prepared.source, map_, reg.pose, step.correspondence_distance,
-                          step.kernel_scale, config_.registration, prior);
+                          step.kernel_scale, config_.registration, priors);
         if (!refined.failed) reg = refined;
+        reject_jump(reg);
         ++summary_.redeskewed;
       }
     }
     step.quality = quality_of(reg);
+    step.level_floor = priors.level.weight > 0;
+    if (step.level_floor) ++summary_.level_floor;
     if (reg.failed) {
       // Nothing to register to: stand still rather than extrapolate.
       ++summary_.failed;
@@ -240,9 +291,17 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
   step.times.map_update = ms_since(t);
 
   if (!first) {
-    last_motion_ = pose_.inverse() * pose;
+    const Eigen::Isometry3d measured = pose_.inverse() * pose;
+    summary_.path_length_m += measured.translation().norm();
+    // The velocity model follows the measured one within the acceleration limit.
+    Eigen::Vector3d velocity = pose_.linear() * measured.translation() / dt;
+    const Eigen::Vector3d change = velocity - velocity_;
+    const double max_change = config_.max_acceleration * dt;
+    if (change.norm() > max_change) velocity = velocity_ + change * (max_change / change.norm());
+    velocity_ = velocity;
+    last_motion_ = measured;
+    last_motion_.translation() = pose_.linear().transpose() * velocity * dt;
     last_motion_dt_ = dt;
-    summary_.path_length_m += last_motion_.translation().norm();
   }
   pose_ = pose;
   last_stamp_ = scan.stamp;

@@ -71,13 +71,15 @@ void LocalMap::fit_planes(const std::vector<std::uint32_t>& touched,
 void LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position) const {
   // A small neighbourhood keeps planes next to corners (a lift car is all
   // corners); a twice larger one catches sparse floors between rings.
-  if (!fit_plane(point, sensor_position, config_.normal_radius, 1.0))
-    fit_plane(point, sensor_position, 2 * config_.normal_radius, 1.0);
+  if (!fit_plane(point, sensor_position, config_.normal_radius, 1.0) &&
+      config_.wide_normal_factor > 0)
+    fit_plane(point, sensor_position, config_.wide_normal_factor * config_.normal_radius, 1.0);
 }
 
 bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position, double radius,
                          double strictness) const {
   const double r2 = radius * radius;
+  const double spread2 = config_.min_plane_spread * config_.min_plane_spread;
   const int reach = static_cast<int>(std::ceil(radius * inverse_voxel_));
   const VoxelCoord c = voxel_of(point.position, inverse_voxel_);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -104,7 +106,8 @@ bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
   const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
   // A plane: thin across, spread in two directions (not a line of one ring).
   if (!(lambda(1) > 0) || lambda(0) > strictness * config_.max_plane_thickness * lambda(1) ||
-      lambda(0) > config_.max_plane_rms * config_.max_plane_rms || lambda(1) < 0.05 * lambda(2))
+      lambda(0) > config_.max_plane_rms * config_.max_plane_rms || lambda(1) < 0.05 * lambda(2) ||
+      lambda(1) < spread2 * r2)
     return false;
   Eigen::Vector3d normal = eig.eigenvectors().col(0);
   if (normal.dot(sensor_position - point.position) < 0) normal = -normal;

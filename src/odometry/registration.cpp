@@ -94,12 +94,39 @@ Eigen::Isometry3d apply_increment(const Eigen::Isometry3d& pose, const Vector6d&
   return out;
 }
 
+/// Residual: the horizontal components of the floor normal in the world,
+/// n = R n_s; a rotation increment theta (world frame) changes it by
+/// theta x n = -[n]x theta.
+void add_level_prior(const LevelPrior& level, const Eigen::Isometry3d& pose, double weight,
+                     NormalEquations& eq) {
+  const Eigen::Vector3d n = pose.linear() * level.normal;
+  Eigen::Matrix<double, 2, 3> J;
+  J << 0, n.z(), -n.y(), -n.z(), 0, n.x();
+  const Eigen::Vector2d r(n.x(), n.y());
+  eq.hessian.bottomRightCorner<3, 3>().noalias() += weight * J.transpose() * J;
+  eq.gradient.tail<3>().noalias() += weight * J.transpose() * r;
+}
+
+void add_priors(const RegistrationPriors& priors, const Eigen::Isometry3d& pose, double weight_sum,
+                double lever, NormalEquations& eq) {
+  const Eigen::Vector3d t = pose.translation();
+  const double altitude = priors.altitude.weight * weight_sum;
+  eq.hessian(2, 2) += altitude;
+  eq.gradient(2) += altitude * (t.z() - priors.altitude.altitude);
+  const double position = priors.position.weight * weight_sum;
+  eq.hessian.topLeftCorner<3, 3>().diagonal().array() += position;
+  eq.gradient.head<3>() += position * (t - priors.position.position);
+  if (priors.level.weight > 0)
+    add_level_prior(priors.level, pose, priors.level.weight * weight_sum * lever * lever, eq);
+}
+
 }  // namespace
 
 RegistrationResult register_scan(const std::vector<Eigen::Vector3d>& source, const LocalMap& map,
                                  const Eigen::Isometry3d& initial,
                                  double max_correspondence_distance, double kernel_scale,
-                                 const RegistrationConfig& config, const AltitudePrior& prior) {
+                                 const RegistrationConfig& config,
+                                 const RegistrationPriors& priors) {
   RegistrationResult result;
   result.pose = initial;
   result.source_points = source.size();
@@ -129,9 +156,8 @@ RegistrationResult register_scan(const std::vector<Eigen::Vector3d>& source, con
           analyze_degeneracy(eq.hessian, eq.weight_sum, lever, config.degeneracy_threshold)
               .degeneracy;
       result.rms_residual = std::sqrt(eq.weighted_squares / eq.weight_sum);
-      const double prior_weight = prior.weight * eq.weight_sum;
-      eq.hessian(2, 2) += prior_weight;
-      eq.gradient(2) += prior_weight * (result.pose.translation().z() - prior.altitude);
+      result.translation_information = eq.hessian.topLeftCorner<3, 3>() / eq.weight_sum;
+      add_priors(priors, result.pose, eq.weight_sum, lever, eq);
       const DegeneracyAnalysis analysis =
           analyze_degeneracy(eq.hessian, eq.weight_sum, lever, config.degeneracy_threshold);
       const Vector6d x = -analysis.constrained_inverse * eq.gradient;

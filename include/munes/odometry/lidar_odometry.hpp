@@ -9,6 +9,7 @@
 #include "munes/baro/elevator_ride.hpp"
 #include "munes/core/types.hpp"
 #include "munes/odometry/adaptive_threshold.hpp"
+#include "munes/odometry/ground_plane.hpp"
 #include "munes/odometry/keyframe.hpp"
 #include "munes/odometry/local_map.hpp"
 #include "munes/odometry/preprocessing.hpp"
@@ -53,6 +54,24 @@ struct OdometryConfig {
   /// Largest vertical speed the prediction extrapolates [m/s]: stairs at
   /// 0.35 m/s horizontally climb about 0.2 m/s.
   double max_vertical_speed = 0.3;
+  /// Largest change of the predicted velocity a second [m/s^2]. Walking
+  /// robots accelerate at ~1 m/s^2; a registration that jumps (campus: 0.27 m
+  /// in one scan stepping out of a doorway into a corridor, where x is
+  /// barely constrained) must not become a velocity the prediction carries
+  /// on, which in a degenerate direction only the prediction decides: it ran
+  /// away at 13 m/s.
+  double max_acceleration = 3.0;
+  /// A registered position further from the prediction than
+  /// 0.5 * this * dt^2 (0.1 m at 10 Hz) is taken for a wrong minimum and
+  /// registered again with the position pinned to the prediction by a
+  /// prior of `jump_prior_weight` (share of the correspondence weight).
+  /// 0 turns the check off.
+  double max_jump_acceleration = 20.0;
+  double jump_prior_weight = 1.0;
+  /// A jump along a direction the scan constrains at least this well
+  /// (normalised information, RegistrationResult::translation_information;
+  /// walls and floors give ~0.3, a corridor along its axis ~0.005) is kept.
+  double jump_trusted_information = 0.03;
   /// Weight of a prior holding the world altitude at the prediction, as a
   /// share of the correspondences' total weight. On stairs the treads
   /// repeat every 0.17 m vertically, so a scan fits the map one step up
@@ -61,6 +80,16 @@ struct OdometryConfig {
   /// normalised eigenvalue is ~0.01), so a prior of that size picks the
   /// minimum next to the prediction.
   double altitude_prior_weight = 0.01;
+  /// Weight of the level-floor prior (ground_plane.hpp), as a share of the
+  /// correspondences' weight at their lever arm: the floor normal from a few
+  /// hundred points is good to ~0.01 deg, the map's roll and pitch
+  /// eigenvalues are ~0.006, so this one decides roll and pitch on floors.
+  double level_prior_weight = 0.05;
+  /// The weight is full for a floor patch spread this wide (square root of
+  /// its middle eigenvalue) and falls with the square below it [m]: the
+  /// floor seen at the foot of a flight (0.5-0.7 m) tilts up to 0.8 deg.
+  double level_full_spread = 1.5;
+  GroundPlaneConfig ground;
   /// A closed lift car, detected as in the paper by the mean squared point
   /// distance (include/munes/baro/elevator_ride.hpp), but tighter: the
   /// paper's 2.5 m^2 with its 4 s minimum decides rides afterwards, while
@@ -96,8 +125,10 @@ struct OdometryStep {
   Eigen::Isometry3d registered = Eigen::Isometry3d::Identity();
   double correspondence_distance = 0, kernel_scale = 0;  ///< used by the registration [m]
   bool keyframe = false;
-  bool enclosed = false;     ///< judged inside a closed lift car: pose held
-  bool map_restart = false;  ///< the local map was rebuilt from this scan
+  bool enclosed = false;       ///< judged inside a closed lift car: pose held
+  bool level_floor = false;    ///< a level floor was seen and held roll and pitch
+  bool jump_rejected = false;  ///< the registration jumped; registered again pinned
+  bool map_restart = false;    ///< the local map was rebuilt from this scan
   std::size_t input_points = 0, cropped_points = 0, map_points = 0, registration_points = 0;
   StageTimes times;
 };
@@ -105,10 +136,12 @@ struct OdometryStep {
 struct OdometrySummary {
   std::size_t scans = 0, accepted = 0, skipped = 0, keyframes = 0;
   std::size_t degenerate = 0, vertical_degenerate = 0, failed = 0;
-  std::size_t redeskewed = 0;    ///< scans deskewed a second time
-  std::size_t widened = 0;       ///< scans registered again with a wide kernel
-  std::size_t enclosed = 0;      ///< scans inside a closed car (pose held)
-  std::size_t map_restarts = 0;  ///< after leaving an enclosure
+  std::size_t redeskewed = 0;      ///< scans deskewed a second time
+  std::size_t widened = 0;         ///< scans registered again with a wide kernel
+  std::size_t enclosed = 0;        ///< scans inside a closed car (pose held)
+  std::size_t level_floor = 0;     ///< scans whose roll and pitch a level floor held
+  std::size_t jumps_rejected = 0;  ///< registrations that jumped from the prediction
+  std::size_t map_restarts = 0;    ///< after leaving an enclosure
   std::size_t non_finite_points = 0;
   double path_length_m = 0;
   double total_ms = 0;
@@ -154,7 +187,9 @@ class LidarOdometry {
   std::vector<Keyframe> keyframes_;
   OdometrySummary summary_;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();  ///< between the last two scans
+  /// Between the last two scans, its translation as the velocity model has it.
+  Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();  ///< of the model, world frame [m/s]
   double last_motion_dt_ = 0;
   double last_stamp_ = 0;
   bool vertical_unconstrained_ = false;

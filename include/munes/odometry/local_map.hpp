@@ -17,9 +17,18 @@ struct LocalMapConfig {
   double min_point_spacing = 0.1;  ///< within a voxel [m]: spreads its points
   double max_distance = 30.0;      ///< voxels further from the sensor are dropped [m]
   double normal_radius = 0.3;      ///< neighbourhood of a plane fit [m]
+  /// Where no plane fits at normal_radius, try this many times wider (0: do
+  /// not): sparse floors between rings need it.
+  double wide_normal_factor = 2.0;
   int min_normal_neighbors = 6;
   double max_plane_thickness = 0.05;  ///< smallest / middle eigenvalue ratio of a plane
   double max_plane_rms = 0.06;        ///< [m] spread across a plane (3 cm range noise)
+  /// Least spread of a plane's points in its second direction, as a share
+  /// of the neighbourhood radius (a full disc gives 0.5). One ring's line
+  /// on a far floor or wall fits any plane through it: its tilt is noise,
+  /// and a scan matched to such "planes" holds still where the geometry
+  /// says nothing (campus corridor: 20 m walked, the estimate stood still).
+  double min_plane_spread = 0.25;
 };
 
 /// A map point and the plane n . x = offset through its neighbourhood; the

@@ -17,9 +17,9 @@ struct RegistrationConfig {
   double convergence_rotation = 5e-5;     ///< [rad]
   /// Normalised eigenvalue below which a direction counts as unconstrained.
   /// Measured: rooms of building1 give >= 0.006 (roll and pitch: the floor
-  /// is seen only beyond 2.8 m); a bare corridor cropped at 15 m about 0.0002
-  /// along its axis, but 0.0065 with 60 m: plane fits of the sparse far rings
-  /// tilt a little and pretend to constrain it (a known weakness).
+  /// is seen only beyond 2.8 m); a bare corridor along its axis < 0.002 at
+  /// the full 60 m range once one ring's line gets no plane (it was 0.0065
+  /// when such lines got planes of random tilt).
   double degeneracy_threshold = 0.002;
   std::size_t min_correspondences = 30;
 };
@@ -31,6 +31,29 @@ struct AltitudePrior {
   double weight = 0;
 };
 
+/// A soft pull of the floor seen under the sensor (its normal in the
+/// sensor frame, see ground_plane.hpp) towards the world's vertical: holds
+/// roll and pitch where the local map, tilting with them, cannot. Weighted
+/// as a share of the correspondences' total weight at their mean lever arm
+/// (0: none).
+struct LevelPrior {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double weight = 0;
+};
+
+/// A soft pull of the sensor's position towards `position` on all three
+/// axes, weighted as a share of the correspondences' total weight (0: none).
+struct PositionPrior {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double weight = 0;
+};
+
+struct RegistrationPriors {
+  AltitudePrior altitude;
+  LevelPrior level;
+  PositionPrior position;
+};
+
 struct RegistrationResult {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< sensor in the map frame
   int iterations = 0;                                      ///< correspondence searches
@@ -39,6 +62,9 @@ struct RegistrationResult {
   std::size_t source_points = 0;
   double rms_residual = 0;  ///< point-to-plane, weighted [m]
   Degeneracy degeneracy;
+  /// Translation block of the Hessian (without priors) over the sum of
+  /// weights: u^T I u is the mean squared residual change for 1 m along u.
+  Eigen::Matrix3d translation_information = Eigen::Matrix3d::Zero();
   /// Fewer than min_correspondences matches: the pose is the initial guess.
   bool failed = false;
 };
@@ -50,6 +76,6 @@ RegistrationResult register_scan(const std::vector<Eigen::Vector3d>& source, con
                                  const Eigen::Isometry3d& initial,
                                  double max_correspondence_distance, double kernel_scale,
                                  const RegistrationConfig& config = {},
-                                 const AltitudePrior& prior = {});
+                                 const RegistrationPriors& priors = {});
 
 }  // namespace munes::odometry

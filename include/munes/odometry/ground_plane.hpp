@@ -1,0 +1,57 @@
+#pragma once
+// The floor under the robot, seen in one scan: a LiDAR-only gravity
+// reference. Building floors are level, so the normal of the floor patch
+// around the robot, seen in the sensor frame, tells the sensor's roll and
+// pitch whatever the body does (it pitches on stair landings too). Without
+// it, small roll and pitch errors are unobservable in the local map (the
+// map tilts with them), and a tilted floor turns walking into climbing and,
+// held by the altitude prior, into a false constraint along a corridor
+// (campus: the estimate stood still for 20 m).
+#include <Eigen/Geometry>
+#include <optional>
+#include <vector>
+
+namespace munes::odometry {
+
+struct GroundPlaneConfig {
+  double min_distance = 1.0;   ///< horizontal distance of candidate points [m]
+  double max_distance = 12.0;  ///< beyond it the floor is a few sparse rings [m]
+  double min_height = 0.2;     ///< below the sensor [m]
+  double max_height = 3.0;
+  double bin = 0.05;       ///< height histogram bin [m]
+  double band = 0.15;      ///< first selection around the histogram's mode [m]
+  double inlier = 0.04;    ///< refit with the points this close to the plane [m]
+  double max_rms = 0.015;  ///< of the inliers [m]
+  std::size_t min_points = 150;
+  /// Least spread (square root of the middle eigenvalue) [m]: a floor seen
+  /// over several rings, not one tread or one ring's arc.
+  double min_spread = 0.5;
+  /// Largest share of the candidates more than `below` under the plane: a
+  /// floor is the lowest surface around; a slab cut through a stairwell
+  /// has the lower treads under it.
+  double max_below_share = 0.05;
+  double below = 0.1;
+  /// Largest tilt from the predicted vertical [rad]: the plane through the
+  /// nosings of a flight (30 deg) is not a floor.
+  double max_tilt = 15.0 * 3.14159265358979 / 180;
+};
+
+struct GroundPlane {
+  Eigen::Vector3d normal;  ///< sensor frame, pointing up (towards the sensor)
+  double height = 0;       ///< of the sensor above the plane [m]
+  double rms = 0;          ///< of the inliers [m]
+  double spread = 0;       ///< square root of the middle eigenvalue [m]
+  std::size_t points = 0;  ///< inliers
+};
+
+/// Fits the floor under the sensor in `points` (sensor frame): the mode of
+/// the points' heights below the sensor, refitted as a plane on the points
+/// close to it (chosen again from all candidates each round, so the plane,
+/// not the predicted tilt, decides). `attitude` is the predicted sensor
+/// rotation in a gravity-aligned frame (only which way is down matters).
+/// Nothing when no floor is seen (stairs, a lift car).
+std::optional<GroundPlane> fit_ground_plane(const std::vector<Eigen::Vector3d>& points,
+                                            const Eigen::Matrix3d& attitude,
+                                            const GroundPlaneConfig& config = {});
+
+}  // namespace munes::odometry

@@ -1,0 +1,151 @@
+// The LiDAR-only gravity reference: the floor under the sensor, its use as a
+// level prior in registration, and the position prior that pins a jump.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "munes/odometry/ground_plane.hpp"
+#include "munes/odometry/local_map.hpp"
+#include "munes/odometry/preprocessing.hpp"
+#include "munes/odometry/registration.hpp"
+#include "munes/sim/building.hpp"
+#include "munes/sim/geometry.hpp"
+#include "munes/sim/lidar.hpp"
+#include "munes/sim/scenario.hpp"
+#include "munes/sim/simulate.hpp"
+
+using namespace munes;
+using namespace munes::odometry;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+sim::RayCaster room(double x, double y) {
+  return sim::RayCaster(
+      sim::build_geometry(sim::parse_building_yaml(
+                              "name: room\n"
+                              "floors: {count: 1, lowest: 0, height: 3.0, slab_thickness: 0.2}\n"
+                              "footprint: [0, 0, " +
+                                  std::to_string(x) + ", " + std::to_string(y) +
+                                  "]\nwall_thickness: 0.2\n",
+                              "room test"))
+          .solids);
+}
+
+std::vector<Eigen::Vector3d> scan_at(const sim::RayCaster& caster, const Eigen::Isometry3d& at,
+                                     double noise = 0.03) {
+  sim::Vlp16Config c;
+  c.azimuth_step_deg = 0.4;
+  c.range_noise_sigma = noise;
+  const Scan s = sim::simulate_vlp16_scan(
+      caster, c, 0, [&](double) { return at; }, [](double, sim::DynamicBoxes&) {}, 7);
+  return positions(crop_scan(s, {}).points);
+}
+
+Eigen::Isometry3d tilted(const Eigen::Vector3d& at, double roll, double pitch, double yaw) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = at;
+  T.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return T;
+}
+
+double tilt_deg(const Eigen::Matrix3d& attitude, const Eigen::Vector3d& normal_in_sensor) {
+  return std::acos(std::min(1.0, (attitude * normal_in_sensor).z())) / kDeg;
+}
+
+}  // namespace
+
+TEST(GroundPlane, FindsTheFloorOfATiltedSensorToAHundredthOfADegree) {
+  const sim::RayCaster caster = room(16, 12);
+  const Eigen::Isometry3d at = tilted({8, 6, 0.75}, 2 * kDeg, -3 * kDeg, 30 * kDeg);
+  const auto ground = fit_ground_plane(voxel_downsample(scan_at(caster, at), 0.15), at.linear());
+  ASSERT_TRUE(ground.has_value());
+  EXPECT_LT(tilt_deg(at.linear(), ground->normal), 0.1);
+  EXPECT_NEAR(ground->height, 0.75, 0.01);
+  EXPECT_GT(ground->spread, 1.0);
+}
+
+TEST(GroundPlane, APredictionOffByDegreesDoesNotComeBackAsTheFloor) {
+  // The band is chosen with the predicted attitude; the plane must still be
+  // the floor's, or none, never the prediction's tilt.
+  const sim::RayCaster caster = room(16, 12);
+  const Eigen::Isometry3d at = tilted({8, 6, 0.75}, 0, 0, 0);
+  const std::vector<Eigen::Vector3d> points = voxel_downsample(scan_at(caster, at), 0.15);
+  for (double error : {-4.0, -2.0, 2.0, 4.0}) {
+    const Eigen::Matrix3d predicted = tilted({0, 0, 0}, 0, error * kDeg, 0).linear();
+    const auto ground = fit_ground_plane(points, predicted);
+    if (ground) EXPECT_LT(tilt_deg(at.linear(), ground->normal), 0.2) << error;
+  }
+}
+
+TEST(GroundPlane, OnAFlightOfStairsGivesNothingOrALevelTread) {
+  const sim::BuildingSpec spec = sim::building_preset("building1");
+  const sim::BuildingGeometry geometry = sim::build_geometry(spec);
+  const sim::RayCaster caster(geometry.solids);
+  const sim::Motion motion = sim::plan_scenario(spec, geometry, "stairs", 1);
+  const Eigen::Isometry3d mount = Eigen::Translation3d(0, 0, 0.75) * Eigen::Isometry3d::Identity();
+  int scans = 0;
+  for (const sim::MotionSegment& s : motion.segments) {
+    if (s.kind != "stairs") continue;
+    for (double t = s.t_start; t <= s.t_end; t += 0.7) {
+      const Eigen::Isometry3d at = sim::sensor_pose(motion, mount, t);
+      const auto ground =
+          fit_ground_plane(voxel_downsample(scan_at(caster, at), 0.15), at.linear());
+      ++scans;
+      // A slab through the treads' edges (30 deg) would be far off; the
+      // floor at the foot of a flight, a small patch, comes within a degree.
+      if (ground) EXPECT_LT(tilt_deg(at.linear(), ground->normal), 1.0) << "t = " << t;
+    }
+  }
+  EXPECT_GT(scans, 20);
+}
+
+TEST(LevelPrior, PullsRollAndPitchToTheFloorAgainstATiltedMap) {
+  // The map was built 2 deg pitched (drift); the scan is level and sees the
+  // floor. Alone the registration follows the map, with the prior the floor.
+  const sim::RayCaster caster = room(16, 12);
+  const Eigen::Isometry3d at = tilted({8, 6, 0.75}, 0, 0, 0);
+  const std::vector<Eigen::Vector3d> local = scan_at(caster, at, 0.0);
+  const Eigen::Isometry3d drifted = tilted({8, 6, 0.75}, 0, 2 * kDeg, 0);
+  LocalMap map;
+  std::vector<Eigen::Vector3d> world = voxel_downsample(local, 0.15);
+  for (Eigen::Vector3d& p : world) p = drifted * p;
+  map.update(world, drifted.translation());
+  const std::vector<Eigen::Vector3d> source = voxel_downsample(local, 0.3);
+
+  const RegistrationResult alone = register_scan(source, map, at, 0.5, 0.05);
+  ASSERT_FALSE(alone.failed);
+  const auto ground = fit_ground_plane(voxel_downsample(local, 0.15), at.linear());
+  ASSERT_TRUE(ground.has_value());
+  EXPECT_NEAR(tilt_deg(alone.pose.linear(), ground->normal), 2.0, 0.2);
+
+  RegistrationPriors priors;
+  priors.level = {ground->normal, 20.0};
+  const RegistrationResult held = register_scan(source, map, at, 0.5, 0.05, {}, priors);
+  ASSERT_FALSE(held.failed);
+  EXPECT_LT(tilt_deg(held.pose.linear(), ground->normal), 0.3);
+}
+
+TEST(PositionPrior, PinsTheTranslationAndLeavesTheRotationToTheScan) {
+  const sim::RayCaster caster = room(16, 12);
+  const Eigen::Isometry3d at = tilted({8, 6, 0.75}, 0, 0, 0);
+  const std::vector<Eigen::Vector3d> local = scan_at(caster, at, 0.0);
+  LocalMap map;
+  std::vector<Eigen::Vector3d> world = voxel_downsample(local, 0.15);
+  for (Eigen::Vector3d& p : world) p = at * p;
+  map.update(world, at.translation());
+  const std::vector<Eigen::Vector3d> source = voxel_downsample(local, 0.3);
+  // Start 1 deg off in yaw; pin the position 8 cm off in x.
+  const Eigen::Isometry3d start = tilted({8, 6, 0.75}, 0, 0, 1 * kDeg);
+  RegistrationPriors priors;
+  priors.position = {Eigen::Vector3d(8.08, 6, 0.75), 100.0};
+  const RegistrationResult r = register_scan(source, map, start, 0.5, 0.1, {}, priors);
+  ASSERT_FALSE(r.failed);
+  EXPECT_NEAR(r.pose.translation().x(), 8.08, 0.01);
+  const double yaw = std::atan2(r.pose.linear()(1, 0), r.pose.linear()(0, 0));
+  EXPECT_LT(std::abs(yaw), 0.3 * kDeg);
+}
