@@ -184,17 +184,26 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     step.kernel_scale = std::clamp(sigma / 3.0, config_.min_kernel_scale, config_.max_kernel_scale);
     RegistrationPriors priors;
     priors.altitude = {predicted.translation().z(), config_.altitude_prior_weight};
-    const auto level_of = [&](const PreparedScan& p) {
+    const auto level_of = [&](const PreparedScan& p, bool* seen) {
+      *seen = false;
       const std::optional<GroundPlane> ground =
           config_.level_prior_weight > 0
               ? fit_ground_plane(p.frame, predicted.linear(), config_.ground)
               : std::nullopt;
-      if (!ground) return LevelPrior{};
+      // No floor in view (a stairwell): hold roll and pitch softly where
+      // they were, not where the constant-rate model takes them; the walls
+      // constrain them weakly there (a VLP-16 sees a 0.5 m strip of a wall
+      // 1 m away) and turning on a landing let them drift 4-5 deg.
+      if (!ground)
+        return LevelPrior{pose_.linear().transpose() * Eigen::Vector3d::UnitZ(),
+                          config_.attitude_hold_weight};
+      *seen = true;
       // A small patch (the floor at the foot of a flight) tilts more.
       const double share = std::min(1.0, std::pow(ground->spread / config_.level_full_spread, 2));
       return LevelPrior{ground->normal, config_.level_prior_weight * share};
     };
-    priors.level = level_of(prepared);
+    bool level_floor_seen = false;
+    priors.level = level_of(prepared, &level_floor_seen);
     RegistrationResult reg =
         register_scan(prepared.source, map_, predicted, step.correspondence_distance,
                       step.kernel_scale, config_.registration, priors);
@@ -241,16 +250,47 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       step.jump_rejected = true;
     };
     reject_jump(reg);
+    // An in-place turn that stops: the constant rate carries the prediction
+    // on by 5 deg a scan, too far for the tight kernel (tower5: a 6-8 deg
+    // yaw error for a second, 0.5 m off). While turning fast, also try the
+    // turn having stopped, deskewed so, and keep whichever fits better.
+    Eigen::Isometry3d deskew_motion = motion;
+    if (!reg.failed &&
+        Eigen::AngleAxisd(motion.linear()).angle() > config_.stop_hypothesis_rotation) {
+      Eigen::Isometry3d stop_motion = motion;
+      stop_motion.linear().setIdentity();
+      // A few rounds on the sweep as it is decide; only a winner is deskewed
+      // anew and registered fully (keeps a turn's scans under 10 ms).
+      RegistrationConfig quick = config_.registration;
+      quick.max_iterations = 4;
+      const RegistrationResult probe =
+          register_scan(prepared.source, map_, pose_ * stop_motion, step.correspondence_distance,
+                        step.kernel_scale, quick, priors);
+      if (!probe.failed && probe.inliers > reg.inliers) {
+        PreparedScan stopped =
+            prepare(cropped.points, stop_motion, dt, reference_time, deskew_points, &step.times);
+        const RegistrationResult alternative =
+            register_scan(stopped.source, map_, probe.pose, step.correspondence_distance,
+                          step.kernel_scale, config_.registration, priors);
+        if (!alternative.failed && alternative.inliers > reg.inliers) {
+          reg = alternative;
+          prepared = std::move(stopped);
+          deskew_motion = stop_motion;
+          step.turn_stopped = true;
+          ++summary_.turn_stops;
+        }
+      }
+    }
     // The sweep was deskewed with the predicted motion; where the estimate
     // differs much (the robot pitching onto a flight of stairs) the points
     // are bent, so deskew again with the estimated motion and refine.
     if (deskew_points && !reg.failed) {
       const Eigen::Isometry3d estimated_motion = pose_.inverse() * reg.pose;
-      const Eigen::Isometry3d change = motion.inverse() * estimated_motion;
+      const Eigen::Isometry3d change = deskew_motion.inverse() * estimated_motion;
       if (Eigen::AngleAxisd(change.linear()).angle() > config_.redeskew_rotation ||
           change.translation().norm() > config_.redeskew_translation) {
         prepared = prepare(cropped.points, estimated_motion, dt, reference_time, true, &step.times);
-        priors.level = level_of(prepared);
+        priors.level = level_of(prepared, &level_floor_seen);
         const RegistrationResult refined =
             register_scan(prepared.source, map_, reg.pose, step.correspondence_distance,
                           step.kernel_scale, config_.registration, priors);
@@ -260,7 +300,7 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       }
     }
     step.quality = quality_of(reg);
-    step.level_floor = priors.level.weight > 0;
+    step.level_floor = level_floor_seen;
     if (step.level_floor) ++summary_.level_floor;
     if (reg.failed) {
       // Nothing to register to: stand still rather than extrapolate.

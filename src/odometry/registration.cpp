@@ -17,6 +17,7 @@ struct NormalEquations {
   double weighted_squares = 0;  ///< sum w r^2
   double lever_squares = 0;     ///< sum w |p - sensor|^2
   std::size_t count = 0;
+  std::size_t inliers = 0;  ///< |r| within twice the kernel scale
 
   NormalEquations& operator+=(const NormalEquations& o) {
     hessian += o.hessian;
@@ -25,6 +26,7 @@ struct NormalEquations {
     weighted_squares += o.weighted_squares;
     lever_squares += o.lever_squares;
     count += o.count;
+    inliers += o.inliers;
     return *this;
   }
 };
@@ -77,6 +79,7 @@ NormalEquations build_normal_equations(const std::vector<Correspondence>& matche
     eq.weighted_squares += w * r * r;
     eq.lever_squares += w * lever.squaredNorm();
     ++eq.count;
+    eq.inliers += r * r <= 4 * k2;
   }
   return eq;
 }
@@ -157,6 +160,7 @@ RegistrationResult register_scan(const std::vector<Eigen::Vector3d>& source, con
               .degeneracy;
       result.rms_residual = std::sqrt(eq.weighted_squares / eq.weight_sum);
       result.translation_information = eq.hessian.topLeftCorner<3, 3>() / eq.weight_sum;
+      result.inliers = eq.inliers;
       add_priors(priors, result.pose, eq.weight_sum, lever, eq);
       const DegeneracyAnalysis analysis =
           analyze_degeneracy(eq.hessian, eq.weight_sum, lever, config.degeneracy_threshold);

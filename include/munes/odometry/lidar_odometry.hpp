@@ -72,6 +72,9 @@ struct OdometryConfig {
   /// (normalised information, RegistrationResult::translation_information;
   /// walls and floors give ~0.3, a corridor along its axis ~0.005) is kept.
   double jump_trusted_information = 0.03;
+  /// Above this predicted rotation a scan [rad] (about 20 deg/s at 10 Hz),
+  /// the registration is also tried from the turn having stopped.
+  double stop_hypothesis_rotation = 2.0 * 3.14159265358979 / 180;
   /// Weight of a prior holding the world altitude at the prediction, as a
   /// share of the correspondences' total weight. On stairs the treads
   /// repeat every 0.17 m vertically, so a scan fits the map one step up
@@ -90,6 +93,11 @@ struct OdometryConfig {
   /// floor seen at the foot of a flight (0.5-0.7 m) tilts up to 0.8 deg.
   double level_full_spread = 1.5;
   GroundPlaneConfig ground;
+  /// Where no floor is seen, weight of a prior holding roll and pitch at
+  /// the last scan's (same units as level_prior_weight; 0: none). Measured
+  /// on 6 stairs runs: 0.001 cut the worst RPE from 1.8 to 0.9 %; 0.005 and
+  /// a hold at the constant-rate prediction made things worse.
+  double attitude_hold_weight = 0.001;
   /// A closed lift car, detected as in the paper by the mean squared point
   /// distance (include/munes/baro/elevator_ride.hpp), but tighter: the
   /// paper's 2.5 m^2 with its 4 s minimum decides rides afterwards, while
@@ -128,6 +136,7 @@ struct OdometryStep {
   bool enclosed = false;       ///< judged inside a closed lift car: pose held
   bool level_floor = false;    ///< a level floor was seen and held roll and pitch
   bool jump_rejected = false;  ///< the registration jumped; registered again pinned
+  bool turn_stopped = false;   ///< the stopped-turn hypothesis fitted better
   bool map_restart = false;    ///< the local map was rebuilt from this scan
   std::size_t input_points = 0, cropped_points = 0, map_points = 0, registration_points = 0;
   StageTimes times;
@@ -141,6 +150,7 @@ struct OdometrySummary {
   std::size_t enclosed = 0;        ///< scans inside a closed car (pose held)
   std::size_t level_floor = 0;     ///< scans whose roll and pitch a level floor held
   std::size_t jumps_rejected = 0;  ///< registrations that jumped from the prediction
+  std::size_t turn_stops = 0;      ///< scans where the stopped-turn hypothesis won
   std::size_t map_restarts = 0;    ///< after leaving an enclosure
   std::size_t non_finite_points = 0;
   double path_length_m = 0;

@@ -61,6 +61,9 @@ struct RegistrationResult {
   std::size_t correspondences = 0;  ///< source points matched to a plane
   std::size_t source_points = 0;
   double rms_residual = 0;  ///< point-to-plane, weighted [m]
+  /// Correspondences within twice the kernel scale (at the last step): how
+  /// well two candidate poses fit, compared.
+  std::size_t inliers = 0;
   Degeneracy degeneracy;
   /// Translation block of the Hessian (without priors) over the sum of
   /// weights: u^T I u is the mean squared residual change for 1 m along u.
