@@ -281,6 +281,37 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
         }
       }
     }
+    // An in-place turn that starts: the prediction says no turn, the scan
+    // turns 2-5 deg a scan, and the tight kernel settles 10 deg behind
+    // (building1 same-floor seed 7; the share of matched points fell by a
+    // fifth). When the share falls so, also try the yaw a few degrees
+    // either way and keep whichever fits better.
+    const double inlier_share =
+        reg.source_points ? double(reg.inliers) / double(reg.source_points) : 0.0;
+    if (!reg.failed && inlier_share < config_.turn_probe_drop * last_inlier_share_) {
+      RegistrationConfig quick = config_.registration;
+      quick.max_iterations = 4;
+      const double step_yaw = config_.turn_probe_yaw * dt / 0.1;
+      for (const double yaw : {-step_yaw, step_yaw}) {
+        Eigen::Isometry3d start = reg.pose;
+        start.linear() =
+            Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * reg.pose.linear();
+        const RegistrationResult probe =
+            register_scan(prepared.source, map_, start, step.correspondence_distance,
+                          step.kernel_scale, quick, priors);
+        if (probe.failed || probe.inliers <= reg.inliers) continue;
+        const RegistrationResult refined =
+            register_scan(prepared.source, map_, probe.pose, step.correspondence_distance,
+                          step.kernel_scale, config_.registration, priors);
+        if (!refined.failed && refined.inliers > reg.inliers) {
+          reg = refined;
+          step.turn_probed = true;
+          ++summary_.turn_probes;
+        }
+      }
+    }
+    if (!reg.failed && reg.source_points)
+      last_inlier_share_ = double(reg.inliers) / double(reg.source_points);
     // The sweep was deskewed with the predicted motion; where the estimate
     // differs much (the robot pitching onto a flight of stairs) the points
     // are bent, so deskew again with the estimated motion and refine.

@@ -64,7 +64,10 @@ void LocalMap::fit_planes(const std::vector<std::uint32_t>& touched,
   // yet: early, sparse views leave points without one.
   tbb::parallel_for(std::size_t{0}, touched.size(), [&](std::size_t i) {
     for (MapPoint& p : voxels_[touched[i]].points)
-      if (!p.has_plane) fit_plane(p, sensor_position);
+      if (!p.has_plane && p.failed_fits < config_.max_failed_fits) {
+        fit_plane(p, sensor_position);
+        if (!p.has_plane) ++p.failed_fits;
+      }
   });
 }
 

@@ -75,6 +75,10 @@ struct OdometryConfig {
   /// Above this predicted rotation a scan [rad] (about 20 deg/s at 10 Hz),
   /// the registration is also tried from the turn having stopped.
   double stop_hypothesis_rotation = 2.0 * 3.14159265358979 / 180;
+  /// When the share of matched points falls below this times the last
+  /// scan's, the yaw is also tried `turn_probe_yaw` either way (at 10 Hz).
+  double turn_probe_drop = 0.8;
+  double turn_probe_yaw = 4.0 * 3.14159265358979 / 180;
   /// Weight of a prior holding the world altitude at the prediction, as a
   /// share of the correspondences' total weight. On stairs the treads
   /// repeat every 0.17 m vertically, so a scan fits the map one step up
@@ -137,6 +141,7 @@ struct OdometryStep {
   bool level_floor = false;    ///< a level floor was seen and held roll and pitch
   bool jump_rejected = false;  ///< the registration jumped; registered again pinned
   bool turn_stopped = false;   ///< the stopped-turn hypothesis fitted better
+  bool turn_probed = false;    ///< a yaw probe (a turn starting) fitted better
   bool map_restart = false;    ///< the local map was rebuilt from this scan
   std::size_t input_points = 0, cropped_points = 0, map_points = 0, registration_points = 0;
   StageTimes times;
@@ -151,6 +156,7 @@ struct OdometrySummary {
   std::size_t level_floor = 0;     ///< scans whose roll and pitch a level floor held
   std::size_t jumps_rejected = 0;  ///< registrations that jumped from the prediction
   std::size_t turn_stops = 0;      ///< scans where the stopped-turn hypothesis won
+  std::size_t turn_probes = 0;     ///< scans where a yaw probe won
   std::size_t map_restarts = 0;    ///< after leaving an enclosure
   std::size_t non_finite_points = 0;
   double path_length_m = 0;
@@ -204,6 +210,7 @@ class LidarOdometry {
   double last_stamp_ = 0;
   bool vertical_unconstrained_ = false;
   bool enclosed_ = false;
+  double last_inlier_share_ = 0;  ///< matched points / source points, last scan
   double enclosed_since_ = 0;
   Eigen::Isometry3d last_keyframe_pose_ = Eigen::Isometry3d::Identity();
 };

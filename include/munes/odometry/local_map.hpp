@@ -29,6 +29,8 @@ struct LocalMapConfig {
   /// and a scan matched to such "planes" holds still where the geometry
   /// says nothing (campus corridor: 20 m walked, the estimate stood still).
   double min_plane_spread = 0.25;
+  /// A point is given up on after this many failed plane fits.
+  int max_failed_fits = 3;
 };
 
 /// A map point and the plane n . x = offset through its neighbourhood; the
@@ -38,6 +40,10 @@ struct MapPoint {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   double offset = 0;
   bool has_plane = false;
+  /// Fits tried without success: a point on an edge or a lone ring's line
+  /// never gets a plane, and refitting it each time its voxel gains points
+  /// cost a tenth of the odometry's time.
+  std::uint8_t failed_fits = 0;
 };
 
 /// The plane a query point is matched to.
