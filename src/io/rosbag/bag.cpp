@@ -57,49 +57,32 @@ struct FieldReader {
     using F = sensor_msgs::PointField;
     p += offset;
     switch (datatype) {
-      case F::INT8: {
-        std::int8_t v;
-        std::memcpy(&v, p, 1);
-        return v;
-      }
-      case F::UINT8: {
-        std::uint8_t v;
-        std::memcpy(&v, p, 1);
-        return v;
-      }
-      case F::INT16: {
-        std::int16_t v;
-        std::memcpy(&v, p, 2);
-        return v;
-      }
-      case F::UINT16: {
-        std::uint16_t v;
-        std::memcpy(&v, p, 2);
-        return v;
-      }
-      case F::INT32: {
-        std::int32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-      }
-      case F::UINT32: {
-        std::uint32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-      }
-      case F::FLOAT32: {
-        float v;
-        std::memcpy(&v, p, 4);
-        return v;
-      }
-      case F::FLOAT64: {
-        double v;
-        std::memcpy(&v, p, 8);
-        return v;
-      }
+      case F::INT8:
+        return load<std::int8_t>(p);
+      case F::UINT8:
+        return load<std::uint8_t>(p);
+      case F::INT16:
+        return load<std::int16_t>(p);
+      case F::UINT16:
+        return load<std::uint16_t>(p);
+      case F::INT32:
+        return load<std::int32_t>(p);
+      case F::UINT32:
+        return load<std::uint32_t>(p);
+      case F::FLOAT32:
+        return load<float>(p);
+      case F::FLOAT64:
+        return load<double>(p);
       default:
         return std::nan("");
     }
+  }
+  /// Unaligned read of one value of type T.
+  template <class T>
+  static double load(const std::uint8_t* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return static_cast<double>(v);
   }
   bool is_integer() const {
     using F = sensor_msgs::PointField;
