@@ -184,29 +184,39 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     step.kernel_scale = std::clamp(sigma / 3.0, config_.min_kernel_scale, config_.max_kernel_scale);
     RegistrationPriors priors;
     priors.altitude = {predicted.translation().z(), config_.altitude_prior_weight};
-    const auto level_of = [&](const PreparedScan& p, bool* seen) {
-      *seen = false;
+    // Sets the level prior (and step.level_floor) from a prepared scan.
+    const auto set_level = [&](const PreparedScan& p) {
       const std::optional<GroundPlane> ground =
           config_.level_prior_weight > 0
               ? fit_ground_plane(p.frame, predicted.linear(), config_.ground)
               : std::nullopt;
+      step.level_floor = ground.has_value();
       // No floor in view (a stairwell): hold roll and pitch softly where
       // they were, not where the constant-rate model takes them; the walls
       // constrain them weakly there (a VLP-16 sees a 0.5 m strip of a wall
       // 1 m away) and turning on a landing let them drift 4-5 deg.
-      if (!ground)
-        return LevelPrior{pose_.linear().transpose() * Eigen::Vector3d::UnitZ(),
-                          config_.attitude_hold_weight};
-      *seen = true;
+      if (!ground) {
+        priors.level = {pose_.linear().transpose() * Eigen::Vector3d::UnitZ(),
+                        config_.attitude_hold_weight};
+        return;
+      }
       // A small patch (the floor at the foot of a flight) tilts more.
       const double share = std::min(1.0, std::pow(ground->spread / config_.level_full_spread, 2));
-      return LevelPrior{ground->normal, config_.level_prior_weight * share};
+      priors.level = {ground->normal, config_.level_prior_weight * share};
     };
-    bool level_floor_seen = false;
-    priors.level = level_of(prepared, &level_floor_seen);
-    RegistrationResult reg =
-        register_scan(prepared.source, map_, predicted, step.correspondence_distance,
-                      step.kernel_scale, config_.registration, priors);
+    set_level(prepared);
+    // Registration of `source` from `start` at this scan's thresholds.
+    const auto register_from = [&](const std::vector<Eigen::Vector3d>& source,
+                                   const Eigen::Isometry3d& start,
+                                   const RegistrationConfig& config) {
+      return register_scan(source, map_, start, step.correspondence_distance, step.kernel_scale,
+                           config, priors);
+    };
+    // A few rounds from another start decide whether it fits better than
+    // `reg`; only a winner is registered fully (keeps turns under 10 ms).
+    RegistrationConfig quick = config_.registration;
+    quick.max_iterations = 4;
+    RegistrationResult reg = register_from(prepared.source, predicted, config_.registration);
     // A tight kernel cannot follow a motion far from the prediction (an
     // in-place turn starting: 6 deg a scan moves points 5 m off by 0.5 m;
     // tower5 lost 90 deg of yaw so). When the search did not settle, try
@@ -218,8 +228,7 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
           config_.wide_kernel_factor * step.kernel_scale, config_.registration, priors);
       if (!wide.failed) {
         const RegistrationResult refined =
-            register_scan(prepared.source, map_, wide.pose, step.correspondence_distance,
-                          step.kernel_scale, config_.registration, priors);
+            register_from(prepared.source, wide.pose, config_.registration);
         if (!refined.failed && refined.correspondences > reg.correspondences) reg = refined;
       }
       ++summary_.widened;
@@ -259,19 +268,12 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
         Eigen::AngleAxisd(motion.linear()).angle() > config_.stop_hypothesis_rotation) {
       Eigen::Isometry3d stop_motion = motion;
       stop_motion.linear().setIdentity();
-      // A few rounds on the sweep as it is decide; only a winner is deskewed
-      // anew and registered fully (keeps a turn's scans under 10 ms).
-      RegistrationConfig quick = config_.registration;
-      quick.max_iterations = 4;
-      const RegistrationResult probe =
-          register_scan(prepared.source, map_, pose_ * stop_motion, step.correspondence_distance,
-                        step.kernel_scale, quick, priors);
+      const RegistrationResult probe = register_from(prepared.source, pose_ * stop_motion, quick);
       if (!probe.failed && probe.inliers > reg.inliers) {
         PreparedScan stopped =
             prepare(cropped.points, stop_motion, dt, reference_time, deskew_points, &step.times);
         const RegistrationResult alternative =
-            register_scan(stopped.source, map_, probe.pose, step.correspondence_distance,
-                          step.kernel_scale, config_.registration, priors);
+            register_from(stopped.source, probe.pose, config_.registration);
         if (!alternative.failed && alternative.inliers > reg.inliers) {
           reg = alternative;
           prepared = std::move(stopped);
@@ -286,23 +288,19 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     // (building1 same-floor seed 7; the share of matched points fell by a
     // fifth). When the share falls so, also try the yaw a few degrees
     // either way and keep whichever fits better.
-    const double inlier_share =
-        reg.source_points ? double(reg.inliers) / double(reg.source_points) : 0.0;
-    if (!reg.failed && inlier_share < config_.turn_probe_drop * last_inlier_share_) {
-      RegistrationConfig quick = config_.registration;
-      quick.max_iterations = 4;
+    const auto inlier_share = [](const RegistrationResult& r) {
+      return r.source_points ? double(r.inliers) / double(r.source_points) : 0.0;
+    };
+    if (!reg.failed && inlier_share(reg) < config_.turn_probe_drop * last_inlier_share_) {
       const double step_yaw = config_.turn_probe_yaw * dt / 0.1;
       for (const double yaw : {-step_yaw, step_yaw}) {
         Eigen::Isometry3d start = reg.pose;
         start.linear() =
             Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * reg.pose.linear();
-        const RegistrationResult probe =
-            register_scan(prepared.source, map_, start, step.correspondence_distance,
-                          step.kernel_scale, quick, priors);
+        const RegistrationResult probe = register_from(prepared.source, start, quick);
         if (probe.failed || probe.inliers <= reg.inliers) continue;
         const RegistrationResult refined =
-            register_scan(prepared.source, map_, probe.pose, step.correspondence_distance,
-                          step.kernel_scale, config_.registration, priors);
+            register_from(prepared.source, probe.pose, config_.registration);
         if (!refined.failed && refined.inliers > reg.inliers) {
           reg = refined;
           step.turn_probed = true;
@@ -310,8 +308,7 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
         }
       }
     }
-    if (!reg.failed && reg.source_points)
-      last_inlier_share_ = double(reg.inliers) / double(reg.source_points);
+    if (!reg.failed && reg.source_points) last_inlier_share_ = inlier_share(reg);
     // The sweep was deskewed with the predicted motion; where the estimate
     // differs much (the robot pitching onto a flight of stairs) the points
     // are bent, so deskew again with the estimated motion and refine.
@@ -321,17 +318,15 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       if (Eigen::AngleAxisd(change.linear()).angle() > config_.redeskew_rotation ||
           change.translation().norm() > config_.redeskew_translation) {
         prepared = prepare(cropped.points, estimated_motion, dt, reference_time, true, &step.times);
-        priors.level = level_of(prepared, &level_floor_seen);
+        set_level(prepared);
         const RegistrationResult refined =
-            register_scan(prepared.source, map_, reg.pose, step.correspondence_distance,
-                          step.kernel_scale, config_.registration, priors);
+            register_from(prepared.source, reg.pose, config_.registration);
         if (!refined.failed) reg = refined;
         reject_jump(reg);
         ++summary_.redeskewed;
       }
     }
     step.quality = quality_of(reg);
-    step.level_floor = level_floor_seen;
     if (step.level_floor) ++summary_.level_floor;
     if (reg.failed) {
       // Nothing to register to: stand still rather than extrapolate.
