@@ -13,6 +13,7 @@
 #include "munes/sim/lidar.hpp"
 #include "munes/sim/scenario.hpp"
 #include "munes/sim/simulate.hpp"
+#include "support/box_scene.hpp"
 
 using namespace munes;
 using namespace munes::odometry;
@@ -21,17 +22,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180;
 
-sim::RayCaster room(double x, double y) {
-  return sim::RayCaster(
-      sim::build_geometry(sim::parse_building_yaml(
-                              "name: room\n"
-                              "floors: {count: 1, lowest: 0, height: 3.0, slab_thickness: 0.2}\n"
-                              "footprint: [0, 0, " +
-                                  std::to_string(x) + ", " + std::to_string(y) +
-                                  "]\nwall_thickness: 0.2\n",
-                              "room test"))
-          .solids);
-}
+sim::RayCaster room(double x, double y) { return test::box_scene(x, y, 0.2); }
 
 std::vector<Eigen::Vector3d> scan_at(const sim::RayCaster& caster, const Eigen::Isometry3d& at,
                                      double noise = 0.03) {

@@ -12,6 +12,7 @@
 #include "munes/sim/building.hpp"
 #include "munes/sim/geometry.hpp"
 #include "munes/sim/lidar.hpp"
+#include "support/box_scene.hpp"
 
 using namespace munes;
 using namespace munes::odometry;
@@ -19,18 +20,7 @@ using namespace munes::odometry;
 namespace {
 
 /// A closed 1.6 x 1.4 m lift car: from its centre the VLP-16 sees only walls.
-sim::RayCaster box_of(double x, double y) {
-  return sim::RayCaster(sim::build_geometry(sim::parse_building_yaml(
-                                                "name: box\n"
-                                                "floors: {count: 1, lowest: 0, height: 3.0, "
-                                                "slab_thickness: 0.2}\n"
-                                                "footprint: [0, 0, " +
-                                                    std::to_string(x) + ", " + std::to_string(y) +
-                                                    "]\n"
-                                                    "wall_thickness: 0.1\n",
-                                                "box test"))
-                            .solids);
-}
+sim::RayCaster box_of(double x, double y) { return test::box_scene(x, y, 0.1); }
 
 Scan still_scan(const sim::RayCaster& caster, const Eigen::Isometry3d& at, double stamp) {
   sim::Vlp16Config c;
