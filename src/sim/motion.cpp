@@ -253,19 +253,17 @@ void MotionBuilder::follow(const std::vector<Eigen::Vector3d>& raw, double speed
         const double dh = std::max(1e-6, s[b] - s[a]);
         pitch[i] = -std::atan((pts[b].z() - pts[a].z()) / dh) * cfg_.stair_pitch_factor;
       }
-      // Smooth pitch over +-0.3 m of path so the body eases into the flight.
+      // Smooth pitch over +-0.3 m of path so the body eases into the flight;
+      // beyond the piece's ends lies the flat landing (pitch 0).
       std::vector<double> sm(n, 0);
       const int w = static_cast<int>(0.3 / ds);
       for (size_t i = 0; i < n; ++i) {
         double acc = 0;
-        int cnt = 0;
         for (int k = -w; k <= w; ++k) {
           const long j = static_cast<long>(i) + k;
-          if (j < 0 || j >= static_cast<long>(n)) continue;
-          acc += pitch[j];
-          ++cnt;
+          if (j >= 0 && j < static_cast<long>(n)) acc += pitch[j];
         }
-        sm[i] = acc / cnt;
+        sm[i] = acc / (2 * w + 1);
       }
       pitch = sm;
       double rise = 0;
@@ -280,8 +278,15 @@ void MotionBuilder::follow(const std::vector<Eigen::Vector3d>& raw, double speed
           pitch[i] += cfg_.step_pitch_deg * M_PI / 180 * std::sin(2 * M_PI * phase);
         }
       }
-      pitch.front() = pitch.back() = 0;
-      bounce.front() = bounce.back() = 0;
+      // The robot starts and stops at rest on a landing, level: pitch and
+      // bounce fade out over the last 0.3 m of path (setting only the end
+      // samples to 0 snapped the body 17 deg upright in one sample, which
+      // moved a sensor 0.7 m above the feet 0.2 m while the robot stood).
+      for (size_t i = 0; i < n; ++i) {
+        const double fade = std::clamp(std::min(s[i], s[n - 1] - s[i]) / 0.3, 0.0, 1.0);
+        pitch[i] *= fade;
+        bounce[i] *= fade;
+      }
     }
     // 5. Time stamps.
     double t = t_;
