@@ -9,6 +9,7 @@
 #include "munes/sim/building.hpp"
 #include "munes/sim/geometry.hpp"
 #include "munes/sim/lidar.hpp"
+#include "support/box_scene.hpp"
 
 using namespace munes;
 using namespace munes::odometry;
@@ -80,14 +81,7 @@ TEST(Degeneracy, CorridorIsFlaggedAlongItsAxisAndKeepsThePrediction) {
 TEST(Degeneracy, EnclosedSpaceWithoutFloorOrCeilingInViewIsVerticallyUnconstrained) {
   // A closed 1.6 x 1.4 m lift car seen from its centre: the VLP-16's +-15 deg
   // beams hit only the four walls, never the car's floor or ceiling.
-  const sim::BuildingSpec spec = sim::parse_building_yaml(R"(
-name: car
-floors: {count: 1, lowest: 0, height: 3.0, slab_thickness: 0.2}
-footprint: [0, 0, 1.8, 1.6]
-wall_thickness: 0.1
-)",
-                                                          "car test");
-  const sim::RayCaster caster(sim::build_geometry(spec).solids);
+  const sim::RayCaster caster = test::box_scene(1.8, 1.6, 0.1);
   const Eigen::Isometry3d a = Eigen::Translation3d(0.9, 0.8, 1.4) * Eigen::Isometry3d::Identity();
   LocalMap map;
   map.update(voxel_downsample(in_world(a, scan_points(caster, a)), 0.05), a.translation());
@@ -96,4 +90,32 @@ wall_thickness: 0.1
   ASSERT_FALSE(r.failed);
   EXPECT_TRUE(r.degeneracy.vertical());
   EXPECT_NEAR((r.pose.translation() - a.translation()).norm(), 0.0, 2e-3);
+}
+
+TEST(Degeneracy, FarEndWallOfALongCorridorConstrainsItsAxis) {
+  // campus's corridors: 60 x 4 m. From 35 m along, the near end wall is
+  // 25 m ahead, where the VLP-16's rings are 0.9 m apart: each ring's line
+  // alone fits no plane; fitted across rings (LocalMapConfig::
+  // far_normal_share) the wall shows where along the axis the sensor is.
+  const sim::RayCaster caster = test::box_scene(60, 4, 0.2);
+  const Eigen::Isometry3d a = Eigen::Translation3d(35, 2, 0.75) * Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d b = Eigen::Translation3d(0.3, 0, 0) * a;
+  const Eigen::Isometry3d predicted = Eigen::Translation3d(0.26, 0, 0) * a;
+  const std::vector<Eigen::Vector3d> source = voxel_downsample(scan_points(caster, b), 0.3);
+  const auto register_with = [&](double far_normal_share) {
+    LocalMapConfig config;
+    config.far_normal_share = far_normal_share;
+    LocalMap map(config);
+    map.update(voxel_downsample(in_world(a, scan_points(caster, a)), 0.15), a.translation());
+    return register_scan(source, map, predicted, 0.5, 0.05);
+  };
+  const RegistrationResult with_far = register_with(LocalMapConfig{}.far_normal_share);
+  ASSERT_FALSE(with_far.failed);
+  EXPECT_FALSE(with_far.degeneracy.degenerate()) << with_far.degeneracy.eigenvalues.transpose();
+  EXPECT_NEAR(with_far.pose.translation().x() - a.translation().x(), 0.3, 0.01);
+  // Without them the axis is free and the prediction stays.
+  const RegistrationResult without = register_with(0);
+  ASSERT_FALSE(without.failed);
+  EXPECT_TRUE(without.degeneracy.degenerate());
+  EXPECT_NEAR(without.pose.translation().x() - a.translation().x(), 0.26, 0.005);
 }

@@ -327,6 +327,7 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       }
     }
     step.quality = quality_of(reg);
+    step.translation_information = reg.translation_information;
     if (step.level_floor) ++summary_.level_floor;
     if (reg.failed) {
       // Nothing to register to: stand still rather than extrapolate.
@@ -361,6 +362,15 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     summary_.path_length_m += measured.translation().norm();
     // The velocity model follows the measured one within the acceleration limit.
     Eigen::Vector3d velocity = pose_.linear() * measured.translation() / dt;
+    // Only as much of it as the scan observed (a held or unregistered pose
+    // is taken as it is).
+    const Eigen::Matrix3d& information = step.translation_information;
+    if (config_.velocity_information > 0 && information.trace() > 0) {
+      const Eigen::Matrix3d gain =
+          information *
+          (information + config_.velocity_information * Eigen::Matrix3d::Identity()).inverse();
+      velocity = velocity_ + gain * (velocity - velocity_);
+    }
     const Eigen::Vector3d change = velocity - velocity_;
     const double max_change = config_.max_acceleration * dt;
     if (change.norm() > max_change) velocity = velocity_ + change * (max_change / change.norm());

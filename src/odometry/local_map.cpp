@@ -25,6 +25,13 @@ std::vector<Eigen::Vector3d> LocalMap::point_positions() const {
   return out;
 }
 
+std::vector<MapPoint> LocalMap::map_points() const {
+  std::vector<MapPoint> out;
+  out.reserve(points_);
+  for (const Voxel& v : voxels_) out.insert(out.end(), v.points.begin(), v.points.end());
+  return out;
+}
+
 void LocalMap::update(const std::vector<Eigen::Vector3d>& world_points,
                       const Eigen::Vector3d& sensor_position) {
   const double spacing2 = config_.min_point_spacing * config_.min_point_spacing;
@@ -74,13 +81,17 @@ void LocalMap::fit_planes(const std::vector<std::uint32_t>& touched,
 void LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position) const {
   // A small neighbourhood keeps planes next to corners (a lift car is all
   // corners); a twice larger one catches sparse floors between rings.
-  if (!fit_plane(point, sensor_position, config_.normal_radius, 1.0) &&
-      config_.wide_normal_factor > 0)
-    fit_plane(point, sensor_position, config_.wide_normal_factor * config_.normal_radius, 1.0);
+  const double rms = config_.max_plane_rms;
+  if (fit_plane(point, sensor_position, config_.normal_radius, rms)) return;
+  const double wide = config_.wide_normal_factor * config_.normal_radius;
+  if (config_.wide_normal_factor > 0 && fit_plane(point, sensor_position, wide, rms)) return;
+  const double far = config_.far_normal_share * (point.position - sensor_position).norm();
+  if (far > std::max(wide, config_.normal_radius))
+    fit_plane(point, sensor_position, far, config_.max_far_plane_rms);
 }
 
 bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position, double radius,
-                         double strictness) const {
+                         double max_rms) const {
   const double r2 = radius * radius;
   const double spread2 = config_.min_plane_spread * config_.min_plane_spread;
   const int reach = static_cast<int>(std::ceil(radius * inverse_voxel_));
@@ -108,9 +119,8 @@ bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
   eig.computeDirect(covariance);
   const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
   // A plane: thin across, spread in two directions (not a line of one ring).
-  if (!(lambda(1) > 0) || lambda(0) > strictness * config_.max_plane_thickness * lambda(1) ||
-      lambda(0) > config_.max_plane_rms * config_.max_plane_rms || lambda(1) < 0.05 * lambda(2) ||
-      lambda(1) < spread2 * r2)
+  if (!(lambda(1) > 0) || lambda(0) > config_.max_plane_thickness * lambda(1) ||
+      lambda(0) > max_rms * max_rms || lambda(1) < 0.05 * lambda(2) || lambda(1) < spread2 * r2)
     return false;
   Eigen::Vector3d normal = eig.eigenvectors().col(0);
   if (normal.dot(sensor_position - point.position) < 0) normal = -normal;

@@ -61,6 +61,14 @@ struct OdometryConfig {
   /// on, which in a degenerate direction only the prediction decides: it ran
   /// away at 13 m/s.
   double max_acceleration = 3.0;
+  /// The velocity model takes a registered velocity along a direction in
+  /// proportion to how well the scan constrains it: gain I / (I + this),
+  /// with I the normalised information along it (RegistrationResult::
+  /// translation_information; walls ~0.3, a long corridor's axis ~0.008).
+  /// Taking it in full let weak pulls along campus's 60 m corridor build up
+  /// into a velocity the prediction carried on: 2 m/s estimated at 1 m/s
+  /// walked, 10 m lost in 20 s. 0: take it in full.
+  double velocity_information = 0.02;
   /// A registered position further from the prediction than
   /// 0.5 * this * dt^2 (0.1 m at 10 Hz) is taken for a wrong minimum and
   /// registered again with the position pinned to the prediction by a
@@ -131,6 +139,9 @@ struct OdometryStep {
   std::string skip_reason;  ///< when not accepted
   StampedPose pose;         ///< sensor pose at the scan stamp, odometry frame
   RegistrationQuality quality;
+  /// How well the scan constrained each direction of translation (world
+  /// frame, RegistrationResult::translation_information).
+  Eigen::Matrix3d translation_information = Eigen::Matrix3d::Zero();
   /// Mid-sweep poses the registration started from and ended at (for
   /// diagnosis: their difference is the prediction error).
   Eigen::Isometry3d predicted = Eigen::Isometry3d::Identity();

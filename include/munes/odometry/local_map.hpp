@@ -20,6 +20,16 @@ struct LocalMapConfig {
   /// Where no plane fits at normal_radius, try this many times wider (0: do
   /// not): sparse floors between rings need it.
   double wide_normal_factor = 2.0;
+  /// Far away the rings are further apart than the wide neighbourhood (a
+  /// VLP-16's 2 deg are 1 m at 30 m): a wall across a long corridor's end
+  /// then shows as lines of single rings and never gets a plane, and walking
+  /// along the corridor nothing constrains the axis (campus: 1.5-2 m lost in
+  /// 10 m). A point further than wide_normal_factor * normal_radius / this
+  /// from the sensor is also fitted at this share of its distance (0: not).
+  double far_normal_share = 0.05;
+  /// Spread across a far plane [m]: a wall seen head-on shows the 3 cm range
+  /// noise (less when oblique), a flight of stairs fitted as one slope 4-5 cm.
+  double max_far_plane_rms = 0.035;
   int min_normal_neighbors = 6;
   double max_plane_thickness = 0.05;  ///< smallest / middle eigenvalue ratio of a plane
   double max_plane_rms = 0.06;        ///< [m] spread across a plane (3 cm range noise)
@@ -71,6 +81,8 @@ class LocalMap {
   std::size_t size() const { return points_; }
   std::size_t voxels() const { return voxels_.size(); }
   std::vector<Eigen::Vector3d> point_positions() const;
+  /// Every map point with its plane (for inspection and export).
+  std::vector<MapPoint> map_points() const;
   void clear();
   const LocalMapConfig& config() const { return config_; }
 
@@ -83,7 +95,7 @@ class LocalMap {
                   const Eigen::Vector3d& sensor_position);
   void fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position) const;
   bool fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position, double radius,
-                 double strictness) const;
+                 double max_rms) const;
   void drop_far_voxels(const Eigen::Vector3d& sensor_position);
 
   LocalMapConfig config_;
