@@ -6,8 +6,6 @@
 
 #include "munes/odometry/lidar_odometry.hpp"
 #include "munes/odometry/registration.hpp"
-#include "munes/sim/building.hpp"
-#include "munes/sim/geometry.hpp"
 #include "munes/sim/lidar.hpp"
 #include "support/box_scene.hpp"
 
@@ -15,14 +13,6 @@ using namespace munes;
 using namespace munes::odometry;
 
 namespace {
-
-// 200 m long, 2.4 m wide, nothing in it: the ends lie beyond the range crop.
-constexpr const char* kCorridor = R"(
-name: corridor
-floors: {count: 1, lowest: 0, height: 3.0, slab_thickness: 0.2}
-footprint: [0, 0, 200, 2.4]
-wall_thickness: 0.2
-)";
 
 /// Sensor-frame points of a still scan at `at`.
 std::vector<Eigen::Vector3d> scan_points(const sim::RayCaster& caster, const Eigen::Isometry3d& at,
@@ -46,8 +36,8 @@ std::vector<Eigen::Vector3d> in_world(const Eigen::Isometry3d& at,
 }  // namespace
 
 TEST(Degeneracy, CorridorIsFlaggedAlongItsAxisAndKeepsThePrediction) {
-  const sim::BuildingSpec spec = sim::parse_building_yaml(kCorridor, "corridor test");
-  const sim::RayCaster caster(sim::build_geometry(spec).solids);
+  // 200 m long, 2.4 m wide, nothing in it: the ends lie beyond the range crop.
+  const sim::RayCaster caster = test::box_scene(200, 2.4, 0.2);
   const Eigen::Isometry3d a = Eigen::Translation3d(100, 1.2, 0.75) * Eigen::Isometry3d::Identity();
   // The truth moved 0.3 m along the corridor, 4 cm sideways and 2 cm down.
   const Eigen::Vector3d moved(0.3, 0.04, -0.02);

@@ -25,13 +25,6 @@ std::vector<Eigen::Vector3d> LocalMap::point_positions() const {
   return out;
 }
 
-std::vector<MapPoint> LocalMap::map_points() const {
-  std::vector<MapPoint> out;
-  out.reserve(points_);
-  for (const Voxel& v : voxels_) out.insert(out.end(), v.points.begin(), v.points.end());
-  return out;
-}
-
 void LocalMap::update(const std::vector<Eigen::Vector3d>& world_points,
                       const Eigen::Vector3d& sensor_position) {
   const double spacing2 = config_.min_point_spacing * config_.min_point_spacing;
@@ -80,7 +73,8 @@ void LocalMap::fit_planes(const std::vector<std::uint32_t>& touched,
 
 void LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position) const {
   // A small neighbourhood keeps planes next to corners (a lift car is all
-  // corners); a twice larger one catches sparse floors between rings.
+  // corners); a twice larger one catches sparse floors between rings; far
+  // away, one that grows with the distance spans the rings of a wall.
   const double rms = config_.max_plane_rms;
   if (fit_plane(point, sensor_position, config_.normal_radius, rms)) return;
   const double wide = config_.wide_normal_factor * config_.normal_radius;

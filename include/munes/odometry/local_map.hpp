@@ -81,8 +81,6 @@ class LocalMap {
   std::size_t size() const { return points_; }
   std::size_t voxels() const { return voxels_.size(); }
   std::vector<Eigen::Vector3d> point_positions() const;
-  /// Every map point with its plane (for inspection and export).
-  std::vector<MapPoint> map_points() const;
   void clear();
   const LocalMapConfig& config() const { return config_; }
 
