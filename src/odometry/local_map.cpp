@@ -17,11 +17,10 @@ void LocalMap::clear() {
   last_pruned_at_ = Eigen::Vector3d::Constant(1e300);
 }
 
-std::vector<Eigen::Vector3d> LocalMap::point_positions() const {
-  std::vector<Eigen::Vector3d> out;
+std::vector<MapPoint> LocalMap::points() const {
+  std::vector<MapPoint> out;
   out.reserve(points_);
-  for (const Voxel& v : voxels_)
-    for (const MapPoint& p : v.points) out.push_back(p.position);
+  for (const Voxel& v : voxels_) out.insert(out.end(), v.points.begin(), v.points.end());
   return out;
 }
 
@@ -90,6 +89,9 @@ bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
   const double spread2 = config_.min_plane_spread * config_.min_plane_spread;
   const int reach = static_cast<int>(std::ceil(radius * inverse_voxel_));
   const VoxelCoord c = voxel_of(point.position, inverse_voxel_);
+  // Offsets of the neighbours, kept for the support check below.
+  thread_local std::vector<Eigen::Vector3d> offsets;
+  offsets.clear();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
   int n = 0;
@@ -103,6 +105,7 @@ bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
           if (d.squaredNorm() > r2) continue;
           sum += d;
           outer += d * d.transpose();
+          offsets.push_back(d);
           ++n;
         }
       }
@@ -116,6 +119,16 @@ bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
   if (!(lambda(1) > 0) || lambda(0) > config_.max_plane_thickness * lambda(1) ||
       lambda(0) > max_rms * max_rms || lambda(1) < 0.05 * lambda(2) || lambda(1) < spread2 * r2)
     return false;
+  // The spread across the principal line must rest on several points: one
+  // ring's line on a ceiling and a single point of the wall below it fit a
+  // "plane" exactly (a 200 m bare corridor: such corner fits 13 m away,
+  // tilted 58 deg, held the sensor along the axis the geometry leaves free).
+  const Eigen::Vector3d across = eig.eigenvectors().col(1);
+  const double off_line = config_.min_plane_spread * radius;
+  int supported = 0;
+  for (const Eigen::Vector3d& d : offsets)
+    if (std::abs((d - mean).dot(across)) > off_line) ++supported;
+  if (supported < config_.min_off_line_points) return false;
   Eigen::Vector3d normal = eig.eigenvectors().col(0);
   if (normal.dot(sensor_position - point.position) < 0) normal = -normal;
   point.normal = normal;
@@ -151,25 +164,50 @@ void LocalMap::drop_far_voxels(const Eigen::Vector3d& sensor_position) {
 
 bool LocalMap::match(const Eigen::Vector3d& query, double max_distance,
                      const Eigen::Vector3d& viewpoint, PlaneMatch* match) const {
-  const double radius = std::min(max_distance, config_.voxel_size);
+  // The nearest point with a plane facing the viewpoint: the query's own
+  // voxel first, then only the neighbours whose box is nearer than the best
+  // so far (most are not, and this search is most of the odometry's time).
+  const double radius = std::min(max_distance, config_.max_match_distance);
+  const VoxelCoord home = voxel_of(query, inverse_voxel_);
   const VoxelCoord lo = voxel_of(query - Eigen::Vector3d::Constant(radius), inverse_voxel_);
   const VoxelCoord hi = voxel_of(query + Eigen::Vector3d::Constant(radius), inverse_voxel_);
   const MapPoint* best = nullptr;
   double best2 = radius * radius;
   const Eigen::Vector3d view = viewpoint - query;
-  for (int x = lo.x(); x <= hi.x(); ++x)
-    for (int y = lo.y(); y <= hi.y(); ++y)
+  const auto search = [&](const VoxelCoord& c) {
+    const std::uint32_t slot = index_.find(pack_voxel(c));
+    if (slot == VoxelIndex::kNone) return;
+    for (const MapPoint& q : voxels_[slot].points) {
+      if (!q.has_plane) continue;
+      const double d2 = (q.position - query).squaredNorm();
+      if (d2 >= best2 || q.normal.dot(view) <= 0) continue;
+      best2 = d2;
+      best = &q;
+    }
+  };
+  // Distance from the query to the near face of voxel index k along an axis
+  // (0 inside it), per axis and offset from home: -1, 0, +1 voxels away.
+  const Eigen::Vector3d inside = query * inverse_voxel_ - home.cast<double>();  // in [0, 1)
+  const auto gap = [&](int axis, int k) {
+    const int offset = k - home(axis);
+    if (offset == 0) return 0.0;
+    const double cells = offset > 0 ? offset - inside(axis) : inside(axis) - offset - 1.0;
+    return cells * config_.voxel_size;
+  };
+  search(home);
+  for (int x = lo.x(); x <= hi.x(); ++x) {
+    const double gx = gap(0, x), gx2 = gx * gx;
+    if (gx2 >= best2) continue;
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      const double gy = gap(1, y), gxy2 = gx2 + gy * gy;
+      if (gxy2 >= best2) continue;
       for (int z = lo.z(); z <= hi.z(); ++z) {
-        const std::uint32_t slot = index_.find(pack_voxel({x, y, z}));
-        if (slot == VoxelIndex::kNone) continue;
-        for (const MapPoint& q : voxels_[slot].points) {
-          if (!q.has_plane) continue;
-          const double d2 = (q.position - query).squaredNorm();
-          if (d2 >= best2 || q.normal.dot(view) <= 0) continue;
-          best2 = d2;
-          best = &q;
-        }
+        const double gz = gap(2, z);
+        if (gxy2 + gz * gz >= best2 || (x == home.x() && y == home.y() && z == home.z())) continue;
+        search({x, y, z});
       }
+    }
+  }
   if (!best) return false;
   match->normal = best->normal;
   match->offset = best->offset;

@@ -12,7 +12,11 @@
 namespace munes::odometry {
 
 struct LocalMapConfig {
-  double voxel_size = 0.5;         ///< [m]
+  /// [m]. 0.3 rather than KISS-ICP's 0.5 indoors: 16 stairs runs
+  /// (building1 and tower5, seeds 1-8) 0.80 / 1.06 % RPE mean / worst
+  /// against 0.90 / 1.42 % at 0.5 (the voxel also caps the points kept per
+  /// volume, so treads and landings keep more of theirs).
+  double voxel_size = 0.3;
   int max_points_per_voxel = 20;   ///< KISS-ICP's default
   double min_point_spacing = 0.1;  ///< within a voxel [m]: spreads its points
   double max_distance = 30.0;      ///< voxels further from the sensor are dropped [m]
@@ -39,6 +43,15 @@ struct LocalMapConfig {
   /// and a scan matched to such "planes" holds still where the geometry
   /// says nothing (campus corridor: 20 m walked, the estimate stood still).
   double min_plane_spread = 0.25;
+  /// Neighbours at least min_plane_spread * radius off the plane's
+  /// principal line: the spread across it must not rest on one point.
+  int min_off_line_points = 3;
+  /// Cap of the plane look-up's radius [m]: on stairs a longer reach lets a
+  /// tread point find the next tread's plane (0.5 against 0.3, 0.3 voxel,
+  /// stairs RPE mean / worst: 8 runs 0.86 / 1.14 % against 0.69 / 0.83 %
+  /// without the off-line check below, 16 runs 0.80 / 1.18 % against
+  /// 0.80 / 1.06 % with it).
+  double max_match_distance = 0.3;
   /// A point is given up on after this many failed plane fits.
   int max_failed_fits = 3;
 };
@@ -72,15 +85,15 @@ class LocalMap {
   void update(const std::vector<Eigen::Vector3d>& world_points,
               const Eigen::Vector3d& sensor_position);
 
-  /// The plane of the nearest map point within `max_distance` (at most one
-  /// voxel size) whose plane faces `viewpoint`; false when there is none.
+  /// The plane of the nearest map point within `max_distance` (at most
+  /// max_match_distance) whose plane faces `viewpoint`; false when there is none.
   bool match(const Eigen::Vector3d& query, double max_distance, const Eigen::Vector3d& viewpoint,
              PlaneMatch* match) const;
 
   bool empty() const { return points_ == 0; }
   std::size_t size() const { return points_; }
   std::size_t voxels() const { return voxels_.size(); }
-  std::vector<Eigen::Vector3d> point_positions() const;
+  std::vector<MapPoint> points() const;  ///< a copy, for tests and diagnosis
   void clear();
   const LocalMapConfig& config() const { return config_; }
 
