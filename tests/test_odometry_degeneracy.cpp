@@ -64,10 +64,7 @@ TEST(Degeneracy, CorridorIsFlaggedAlongItsAxisAndKeepsThePrediction) {
   const Eigen::Vector3d t = r.pose.translation() - a.translation();
   EXPECT_NEAR(t.x(), 0.1, 5e-3);  // not the true 0.3: nothing shows it
   EXPECT_NEAR(t.y(), moved.y(), 5e-3);
-  // The map grid's centroids where the walls meet the floor sit a little
-  // off both: they bias z by 4-5 mm at the default 0.15 m grid (0.4 mm at
-  // 0.1 m).
-  EXPECT_NEAR(t.z(), moved.z(), 1e-2);
+  EXPECT_NEAR(t.z(), moved.z(), 5e-3);
   EXPECT_LT(Eigen::AngleAxisd(r.pose.linear()).angle(), 1e-3);
 }
 

@@ -59,12 +59,7 @@ TEST_P(RegistrationRecovers, KnownTransformBetweenTwoScans) {
   // In room R02 of building1 (desks, two doors), sensor 0.75 m above floor 1.
   const Eigen::Isometry3d a = pose(19.0, 3.0, spec.floor_z(1) + 0.75, 20);
   const Eigen::Isometry3d b = a * GetParam().delta;
-  // From rest, 0.25 m and 6 deg need a wider reach than the default 0.3 m,
-  // which is sized for a constant-velocity prediction a few cm off (on
-  // stairs a longer one lets a tread find the next tread's plane).
-  LocalMapConfig reach;
-  reach.max_match_distance = 0.5;
-  LocalMap map(reach);
+  LocalMap map;
   std::vector<Eigen::Vector3d> target = frame_points(still_scan(caster, a, 0, 0.2), 0.15);
   map.update(target, Eigen::Vector3d::Zero());  // map in a's frame
   const std::vector<Eigen::Vector3d> source = frame_points(still_scan(caster, b), 0.3);

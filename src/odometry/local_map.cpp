@@ -89,9 +89,6 @@ bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
   const double spread2 = config_.min_plane_spread * config_.min_plane_spread;
   const int reach = static_cast<int>(std::ceil(radius * inverse_voxel_));
   const VoxelCoord c = voxel_of(point.position, inverse_voxel_);
-  // Offsets of the neighbours, kept for the support check below.
-  thread_local std::vector<Eigen::Vector3d> offsets;
-  offsets.clear();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
   int n = 0;
@@ -105,7 +102,6 @@ bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
           if (d.squaredNorm() > r2) continue;
           sum += d;
           outer += d * d.transpose();
-          offsets.push_back(d);
           ++n;
         }
       }
@@ -119,16 +115,6 @@ bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
   if (!(lambda(1) > 0) || lambda(0) > config_.max_plane_thickness * lambda(1) ||
       lambda(0) > max_rms * max_rms || lambda(1) < 0.05 * lambda(2) || lambda(1) < spread2 * r2)
     return false;
-  // The spread across the principal line must rest on several points: one
-  // ring's line on a ceiling and a single point of the wall below it fit a
-  // "plane" exactly (a 200 m bare corridor: such corner fits 13 m away,
-  // tilted 58 deg, held the sensor along the axis the geometry leaves free).
-  const Eigen::Vector3d across = eig.eigenvectors().col(1);
-  const double off_line = config_.min_plane_spread * radius;
-  int supported = 0;
-  for (const Eigen::Vector3d& d : offsets)
-    if (std::abs((d - mean).dot(across)) > off_line) ++supported;
-  if (supported < config_.min_off_line_points) return false;
   Eigen::Vector3d normal = eig.eigenvectors().col(0);
   if (normal.dot(sensor_position - point.position) < 0) normal = -normal;
   point.normal = normal;
@@ -185,8 +171,8 @@ bool LocalMap::match(const Eigen::Vector3d& query, double max_distance,
       best = &q;
     }
   };
-  // Distance from the query to the near face of voxel index k along an axis
-  // (0 inside it), per axis and offset from home: -1, 0, +1 voxels away.
+  // Distance along one axis from the query to the near face of the voxels
+  // with index k (0 for the query's own).
   const Eigen::Vector3d inside = query * inverse_voxel_ - home.cast<double>();  // in [0, 1)
   const auto gap = [&](int axis, int k) {
     const int offset = k - home(axis);

@@ -24,10 +24,9 @@ struct OdometryConfig {
   AdaptiveThresholdConfig threshold;
   KeyframeConfig keyframes;
   /// Scan voxel grids, as fractions of the map voxel (KISS-ICP's choice):
-  /// the map gets the finer one (0.15 m), registration uses the coarser one
-  /// (0.3 m; finer grids cost time and did no better on stairs).
-  double map_voxel_factor = 0.5;
-  double registration_voxel_factor = 1.0;
+  /// the map gets the finer one, registration uses the coarser one.
+  double map_voxel_factor = 0.3;
+  double registration_voxel_factor = 0.6;
   /// In a small space (a lift car) the registration grid is halved until at
   /// least this many points remain (or it reaches the map grid / 4).
   std::size_t min_registration_points = 800;

@@ -12,11 +12,7 @@
 namespace munes::odometry {
 
 struct LocalMapConfig {
-  /// [m]. 0.3 rather than KISS-ICP's 0.5 indoors: 16 stairs runs
-  /// (building1 and tower5, seeds 1-8) 0.80 / 1.06 % RPE mean / worst
-  /// against 0.90 / 1.42 % at 0.5 (the voxel also caps the points kept per
-  /// volume, so treads and landings keep more of theirs).
-  double voxel_size = 0.3;
+  double voxel_size = 0.5;         ///< [m]
   int max_points_per_voxel = 20;   ///< KISS-ICP's default
   double min_point_spacing = 0.1;  ///< within a voxel [m]: spreads its points
   double max_distance = 30.0;      ///< voxels further from the sensor are dropped [m]
@@ -43,15 +39,8 @@ struct LocalMapConfig {
   /// and a scan matched to such "planes" holds still where the geometry
   /// says nothing (campus corridor: 20 m walked, the estimate stood still).
   double min_plane_spread = 0.25;
-  /// Neighbours at least min_plane_spread * radius off the plane's
-  /// principal line: the spread across it must not rest on one point.
-  int min_off_line_points = 3;
-  /// Cap of the plane look-up's radius [m]: on stairs a longer reach lets a
-  /// tread point find the next tread's plane (0.5 against 0.3, 0.3 voxel,
-  /// stairs RPE mean / worst: 8 runs 0.86 / 1.14 % against 0.69 / 0.83 %
-  /// without the off-line check below, 16 runs 0.80 / 1.18 % against
-  /// 0.80 / 1.06 % with it).
-  double max_match_distance = 0.3;
+  /// Cap of the plane look-up's radius [m] (one voxel, as KISS-ICP).
+  double max_match_distance = 0.5;
   /// A point is given up on after this many failed plane fits.
   int max_failed_fits = 3;
 };
