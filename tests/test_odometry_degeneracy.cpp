@@ -8,6 +8,7 @@
 #include "munes/odometry/registration.hpp"
 #include "munes/sim/lidar.hpp"
 #include "support/box_scene.hpp"
+#include "support/still_scan.hpp"
 
 using namespace munes;
 using namespace munes::odometry;
@@ -17,11 +18,7 @@ namespace {
 /// Sensor-frame points of a still scan at `at`.
 std::vector<Eigen::Vector3d> scan_points(const sim::RayCaster& caster, const Eigen::Isometry3d& at,
                                          double max_range = 60) {
-  sim::Vlp16Config c;
-  c.azimuth_step_deg = 0.4;
-  c.range_noise_sigma = 0;
-  const Scan s = sim::simulate_vlp16_scan(
-      caster, c, 0, [&](double) { return at; }, [](double, sim::DynamicBoxes&) {}, 3);
+  const Scan s = test::still_scan(caster, at, 0, 0.4, 3);
   PreprocessingConfig crop;
   crop.max_range = max_range;
   return positions(crop_scan(s, crop).points);

@@ -14,6 +14,7 @@
 #include "munes/sim/scenario.hpp"
 #include "munes/sim/simulate.hpp"
 #include "support/box_scene.hpp"
+#include "support/still_scan.hpp"
 
 using namespace munes;
 using namespace munes::odometry;
@@ -26,12 +27,7 @@ sim::RayCaster room(double x, double y) { return test::box_scene(x, y, 0.2); }
 
 std::vector<Eigen::Vector3d> scan_at(const sim::RayCaster& caster, const Eigen::Isometry3d& at,
                                      double noise = 0.03) {
-  sim::Vlp16Config c;
-  c.azimuth_step_deg = 0.4;
-  c.range_noise_sigma = noise;
-  const Scan s = sim::simulate_vlp16_scan(
-      caster, c, 0, [&](double) { return at; }, [](double, sim::DynamicBoxes&) {}, 7);
-  return positions(crop_scan(s, {}).points);
+  return positions(crop_scan(test::still_scan(caster, at, noise, 0.4, 7), {}).points);
 }
 
 Eigen::Isometry3d tilted(const Eigen::Vector3d& at, double roll, double pitch, double yaw) {

@@ -8,6 +8,7 @@
 #include "munes/sim/building.hpp"
 #include "munes/sim/geometry.hpp"
 #include "munes/sim/lidar.hpp"
+#include "support/still_scan.hpp"
 
 using namespace munes;
 using namespace munes::odometry;
@@ -37,10 +38,7 @@ TEST(LocalMap, MatchIsTheNearestFacingPlanePoint) {
   const sim::RayCaster caster(sim::build_geometry(spec).solids);
   Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
   at.translation() = Eigen::Vector3d(19.0, 3.0, spec.floor_z(1) + 0.75);  // room R02
-  sim::Vlp16Config c;
-  c.range_noise_sigma = 0.03;
-  const Scan scan = sim::simulate_vlp16_scan(
-      caster, c, 0, [&](double) { return at; }, [](double, sim::DynamicBoxes&) {}, 3);
+  const Scan scan = test::still_scan(caster, at, 0.03, 0.2, 3);
   std::vector<Eigen::Vector3d> world;
   for (const PointXYZIRT& p : scan.points) world.push_back(at * Eigen::Vector3d(p.x, p.y, p.z));
 

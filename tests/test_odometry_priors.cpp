@@ -13,6 +13,7 @@
 #include "munes/sim/geometry.hpp"
 #include "munes/sim/lidar.hpp"
 #include "support/box_scene.hpp"
+#include "support/still_scan.hpp"
 
 using namespace munes;
 using namespace munes::odometry;
@@ -22,11 +23,9 @@ namespace {
 /// A closed 1.6 x 1.4 m lift car: from its centre the VLP-16 sees only walls.
 sim::RayCaster box_of(double x, double y) { return test::box_scene(x, y, 0.1); }
 
+/// A scan at `stamp` with the default range noise.
 Scan still_scan(const sim::RayCaster& caster, const Eigen::Isometry3d& at, double stamp) {
-  sim::Vlp16Config c;
-  c.azimuth_step_deg = 0.4;
-  return sim::simulate_vlp16_scan(
-      caster, c, stamp, [&](double) { return at; }, [](double, sim::DynamicBoxes&) {}, 3);
+  return test::still_scan(caster, at, sim::Vlp16Config{}.range_noise_sigma, 0.4, 3, stamp);
 }
 
 struct CarScene {
@@ -36,12 +35,8 @@ struct CarScene {
   std::vector<Eigen::Vector3d> source;
 
   CarScene() {
-    sim::Vlp16Config c;
-    c.azimuth_step_deg = 0.4;
-    c.range_noise_sigma = 0;
-    const Scan s = sim::simulate_vlp16_scan(
-        caster, c, 0, [&](double) { return at; }, [](double, sim::DynamicBoxes&) {}, 3);
-    const std::vector<Eigen::Vector3d> local = positions(crop_scan(s, {}).points);
+    const std::vector<Eigen::Vector3d> local =
+        positions(crop_scan(test::still_scan(caster, at, 0, 0.4, 3), {}).points);
     std::vector<Eigen::Vector3d> world = local;
     for (Eigen::Vector3d& p : world) p = at * p;
     map.update(voxel_downsample(world, 0.05), at.translation());

@@ -6,6 +6,7 @@
 #include "munes/odometry/registration.hpp"
 #include "munes/sim/geometry.hpp"
 #include "munes/sim/lidar.hpp"
+#include "support/still_scan.hpp"
 
 using namespace munes;
 using namespace munes::odometry;
@@ -22,16 +23,6 @@ Eigen::Isometry3d pose(double x, double y, double z, double yaw_deg, double pitc
                    .toRotationMatrix();
   T.translation() = Eigen::Vector3d(x, y, z);
   return T;
-}
-
-/// A scan taken standing still at `at` (no motion distortion).
-Scan still_scan(const sim::RayCaster& caster, const Eigen::Isometry3d& at, double noise = 0,
-                double azimuth_step = 0.4) {
-  sim::Vlp16Config c;
-  c.azimuth_step_deg = azimuth_step;
-  c.range_noise_sigma = noise;
-  return sim::simulate_vlp16_scan(
-      caster, c, 0, [&](double) { return at; }, [](double, sim::DynamicBoxes&) {}, 7);
 }
 
 std::vector<Eigen::Vector3d> frame_points(const Scan& scan, double voxel) {
@@ -60,9 +51,10 @@ TEST_P(RegistrationRecovers, KnownTransformBetweenTwoScans) {
   const Eigen::Isometry3d a = pose(19.0, 3.0, spec.floor_z(1) + 0.75, 20);
   const Eigen::Isometry3d b = a * GetParam().delta;
   LocalMap map;
-  std::vector<Eigen::Vector3d> target = frame_points(still_scan(caster, a, 0, 0.2), 0.15);
+  std::vector<Eigen::Vector3d> target = frame_points(test::still_scan(caster, a, 0, 0.2, 7), 0.15);
   map.update(target, Eigen::Vector3d::Zero());  // map in a's frame
-  const std::vector<Eigen::Vector3d> source = frame_points(still_scan(caster, b), 0.3);
+  const std::vector<Eigen::Vector3d> source =
+      frame_points(test::still_scan(caster, b, 0, 0.4, 7), 0.3);
   const RegistrationResult r = register_scan(source, map, Eigen::Isometry3d::Identity(), 1.0, 0.1);
   ASSERT_FALSE(r.failed);
   EXPECT_FALSE(r.degeneracy.degenerate());
