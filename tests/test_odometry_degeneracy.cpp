@@ -8,6 +8,7 @@
 #include "munes/odometry/registration.hpp"
 #include "munes/sim/lidar.hpp"
 #include "support/box_scene.hpp"
+#include "support/one_view_map.hpp"
 #include "support/still_scan.hpp"
 
 using namespace munes;
@@ -40,7 +41,7 @@ TEST(Degeneracy, CorridorIsFlaggedAlongItsAxisAndKeepsThePrediction) {
   const Eigen::Vector3d moved(0.3, 0.04, -0.02);
   const Eigen::Isometry3d b = Eigen::Translation3d(moved) * a;
 
-  LocalMap map;
+  LocalMap map(test::one_view_map_config());
   map.update(voxel_downsample(in_world(a, scan_points(caster, a)), 0.15), a.translation());
   const std::vector<Eigen::Vector3d> source = voxel_downsample(scan_points(caster, b), 0.3);
   // The prediction says 0.1 m along the corridor and nothing else.
@@ -70,7 +71,7 @@ TEST(Degeneracy, EnclosedSpaceWithoutFloorOrCeilingInViewIsVerticallyUnconstrain
   // beams hit only the four walls, never the car's floor or ceiling.
   const sim::RayCaster caster = test::box_scene(1.8, 1.6, 0.1);
   const Eigen::Isometry3d a = Eigen::Translation3d(0.9, 0.8, 1.4) * Eigen::Isometry3d::Identity();
-  LocalMap map;
+  LocalMap map(test::one_view_map_config());
   map.update(voxel_downsample(in_world(a, scan_points(caster, a)), 0.05), a.translation());
   const std::vector<Eigen::Vector3d> source = voxel_downsample(scan_points(caster, a), 0.1);
   const RegistrationResult r = register_scan(source, map, a, 0.5, 0.05);
@@ -90,7 +91,7 @@ TEST(Degeneracy, FarEndWallOfALongCorridorConstrainsItsAxis) {
   const Eigen::Isometry3d predicted = Eigen::Translation3d(0.26, 0, 0) * a;
   const std::vector<Eigen::Vector3d> source = voxel_downsample(scan_points(caster, b), 0.3);
   const auto register_with = [&](double far_normal_share) {
-    LocalMapConfig config;
+    LocalMapConfig config = test::one_view_map_config();
     config.far_normal_share = far_normal_share;
     LocalMap map(config);
     map.update(voxel_downsample(in_world(a, scan_points(caster, a)), 0.15), a.translation());

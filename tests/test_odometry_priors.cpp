@@ -13,6 +13,7 @@
 #include "munes/sim/geometry.hpp"
 #include "munes/sim/lidar.hpp"
 #include "support/box_scene.hpp"
+#include "support/one_view_map.hpp"
 #include "support/still_scan.hpp"
 
 using namespace munes;
@@ -31,7 +32,7 @@ Scan still_scan(const sim::RayCaster& caster, const Eigen::Isometry3d& at, doubl
 struct CarScene {
   sim::RayCaster caster = box_of(1.8, 1.6);
   Eigen::Isometry3d at = Eigen::Translation3d(0.9, 0.8, 1.4) * Eigen::Isometry3d::Identity();
-  LocalMap map;
+  LocalMap map{test::one_view_map_config()};
   std::vector<Eigen::Vector3d> source;
 
   CarScene() {

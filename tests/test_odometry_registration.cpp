@@ -6,6 +6,7 @@
 #include "munes/odometry/registration.hpp"
 #include "munes/sim/geometry.hpp"
 #include "munes/sim/lidar.hpp"
+#include "support/one_view_map.hpp"
 #include "support/still_scan.hpp"
 
 using namespace munes;
@@ -50,7 +51,7 @@ TEST_P(RegistrationRecovers, KnownTransformBetweenTwoScans) {
   // In room R02 of building1 (desks, two doors), sensor 0.75 m above floor 1.
   const Eigen::Isometry3d a = pose(19.0, 3.0, spec.floor_z(1) + 0.75, 20);
   const Eigen::Isometry3d b = a * GetParam().delta;
-  LocalMap map;
+  LocalMap map(test::one_view_map_config());
   std::vector<Eigen::Vector3d> target = frame_points(test::still_scan(caster, a, 0, 0.2, 7), 0.15);
   map.update(target, Eigen::Vector3d::Zero());  // map in a's frame
   const std::vector<Eigen::Vector3d> source =

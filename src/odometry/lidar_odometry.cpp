@@ -67,13 +67,17 @@ LidarOdometry::PreparedScan LidarOdometry::prepare(const std::vector<PointXYZIRT
   out.points = deskew_points ? deskew(cropped, motion, dt, reference_time) : positions(cropped);
   times->deskew += ms_since(t);
   const double voxel = config_.map.voxel_size;
-  out.frame = voxel_downsample(out.points, voxel * config_.map_voxel_factor);
+  const double frame_voxel = voxel * config_.map_voxel_factor;
+  out.frame = voxel_downsample(out.points, frame_voxel);
   double source_voxel = voxel * config_.registration_voxel_factor;
   out.source = voxel_downsample(out.frame, source_voxel);
-  while (out.source.size() < config_.min_registration_points &&
-         source_voxel > voxel * config_.map_voxel_factor / 4) {
-    source_voxel /= 2;
-    out.source = voxel_downsample(out.points, source_voxel);
+  const double step = config_.registration_grid_step;
+  while (step > 0 && step < 1 && out.source.size() < config_.min_registration_points &&
+         source_voxel > frame_voxel / 4) {
+    source_voxel *= step;
+    // At the map grid the answer is the frame itself (same points, same order).
+    out.source =
+        source_voxel == frame_voxel ? out.frame : voxel_downsample(out.points, source_voxel);
   }
   times->downsample += ms_since(t);
   return out;

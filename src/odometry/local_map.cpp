@@ -28,6 +28,7 @@ void LocalMap::update(const std::vector<Eigen::Vector3d>& world_points,
                       const Eigen::Vector3d& sensor_position) {
   const double spacing2 = config_.min_point_spacing * config_.min_point_spacing;
   const auto capacity = static_cast<std::size_t>(config_.max_points_per_voxel);
+  const int max_observations = std::min(config_.max_observations, 65535);  // MapPoint's counter
   std::vector<std::uint32_t> touched;
   std::vector<char> is_touched(voxels_.size(), 0);
   for (const Eigen::Vector3d& p : world_points) {
@@ -41,13 +42,24 @@ void LocalMap::update(const std::vector<Eigen::Vector3d>& world_points,
       is_touched.push_back(0);
     }
     std::vector<MapPoint>& pts = voxels_[slot].points;
-    if (pts.size() >= capacity) continue;
-    const bool crowded = std::any_of(pts.begin(), pts.end(), [&](const MapPoint& q) {
-      return (q.position - p).squaredNorm() < spacing2;
-    });
-    if (crowded) continue;
-    pts.push_back({p});
-    ++points_;
+    MapPoint* near = nullptr;
+    double near2 = spacing2;
+    for (MapPoint& q : pts) {
+      const double d2 = (q.position - p).squaredNorm();
+      if (d2 < near2) {
+        near2 = d2;
+        near = &q;
+      }
+    }
+    if (near) {
+      if (near->observations >= max_observations) continue;
+      ++near->observations;
+      near->position += (p - near->position) / near->observations;
+    } else {
+      if (pts.size() >= capacity) continue;
+      pts.push_back({p});
+      ++points_;
+    }
     if (!is_touched[slot]) {
       is_touched[slot] = 1;
       touched.push_back(slot);
@@ -60,13 +72,18 @@ void LocalMap::update(const std::vector<Eigen::Vector3d>& world_points,
 void LocalMap::fit_planes(const std::vector<std::uint32_t>& touched,
                           const Eigen::Vector3d& sensor_position) {
   // Every point of a voxel that gained points is refitted if it has no plane
-  // yet: early, sparse views leave points without one.
+  // yet (early, sparse views leave points without one) or if it has averaged
+  // twice as many points as at its last fit.
   tbb::parallel_for(std::size_t{0}, touched.size(), [&](std::size_t i) {
-    for (MapPoint& p : voxels_[touched[i]].points)
-      if (!p.has_plane && p.failed_fits < config_.max_failed_fits) {
+    for (MapPoint& p : voxels_[touched[i]].points) {
+      const bool refit = config_.max_observations > 0 && p.observations >= 2 * p.fitted_at;
+      if ((!p.has_plane || refit) && p.failed_fits < config_.max_failed_fits) {
+        p.has_plane = false;
+        p.fitted_at = p.observations;
         fit_plane(p, sensor_position);
         if (!p.has_plane) ++p.failed_fits;
       }
+    }
   });
 }
 

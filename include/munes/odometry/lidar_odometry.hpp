@@ -27,9 +27,16 @@ struct OdometryConfig {
   /// the map gets the finer one, registration uses the coarser one.
   double map_voxel_factor = 0.3;
   double registration_voxel_factor = 0.6;
-  /// In a small space (a lift car) the registration grid is halved until at
-  /// least this many points remain (or it reaches the map grid / 4).
-  std::size_t min_registration_points = 800;
+  /// In a small space (a lift car, a stairwell) the registration grid is
+  /// made finer by `registration_grid_step` until at least this many points
+  /// remain (or it reaches the map grid / 4). In a stairwell the 3 cm range
+  /// noise of a few hundred points tilted the estimate by a degree; 2500
+  /// (with the averaged map) took 16 stairs runs' RPE from 0.85 to 0.49 %,
+  /// while without averaging more points did not help. A gentler step (0.8)
+  /// is faster on floors but was worse on stairs (building1: 0.61 against
+  /// 0.45 % mean). The step must lie in (0, 1); otherwise no refinement.
+  std::size_t min_registration_points = 2500;
+  double registration_grid_step = 0.5;
   /// Floor of the Geman-McClure scale (KISS-ICP uses sigma / 3): below the
   /// range noise the kernel would throw away good matches [m].
   double min_kernel_scale = 0.05;

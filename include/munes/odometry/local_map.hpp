@@ -1,6 +1,7 @@
 #pragma once
 // The local map scans are registered to: a voxel hash of points, at most a
-// few per voxel, each with the plane fitted through its neighbourhood.
+// few per voxel, each the mean of the scan points seen near it and each with
+// the plane fitted through its neighbourhood.
 // Voxels further than `max_distance` from the sensor are forgotten, so the
 // map stays small and old drift does not pull on new scans.
 #include <Eigen/Core>
@@ -12,11 +13,15 @@
 namespace munes::odometry {
 
 struct LocalMapConfig {
-  double voxel_size = 0.5;         ///< [m]
-  int max_points_per_voxel = 20;   ///< KISS-ICP's default
-  double min_point_spacing = 0.1;  ///< within a voxel [m]: spreads its points
-  double max_distance = 30.0;      ///< voxels further from the sensor are dropped [m]
-  double normal_radius = 0.3;      ///< neighbourhood of a plane fit [m]
+  double voxel_size = 0.5;        ///< [m]
+  int max_points_per_voxel = 20;  ///< KISS-ICP's default
+  /// Within a voxel [m]: spreads its points; a new point nearer than this
+  /// to one is averaged into it (max_observations).
+  double min_point_spacing = 0.15;
+  double max_distance = 30.0;  ///< voxels further from the sensor are dropped [m]
+  /// Neighbourhood of a plane fit [m]: 0.3 spans two steps of a flight, so
+  /// the map held slopes through the nosings instead of treads and risers.
+  double normal_radius = 0.2;
   /// Where no plane fits at normal_radius, try this many times wider (0: do
   /// not): sparse floors between rings need it.
   double wide_normal_factor = 2.0;
@@ -43,6 +48,15 @@ struct LocalMapConfig {
   double max_match_distance = 0.5;
   /// A point is given up on after this many failed plane fits.
   int max_failed_fits = 3;
+  /// A new point within min_point_spacing of a map point is averaged into
+  /// it, up to this many observations (0: dropped, KISS-ICP's way), and the
+  /// point's plane is refitted each time the count doubles. Kept first-come,
+  /// each map point carries its one scan's 3 cm range noise (a wall's plane
+  /// offsets 9 mm off after 8 views, 1.6 mm averaged). In a stairwell, scans
+  /// registered from their true poses to a map built from true poses came
+  /// out 2.9 cm rms off in z first-come, 1.7 cm averaged. The mean of the
+  /// points of one voxel stays inside it (the look-up's pruning needs that).
+  int max_observations = 64;
 };
 
 /// A map point and the plane n . x = offset through its neighbourhood; the
@@ -56,6 +70,8 @@ struct MapPoint {
   /// never gets a plane, and refitting it each time its voxel gains points
   /// cost a tenth of the odometry's time.
   std::uint8_t failed_fits = 0;
+  std::uint16_t observations = 1;  ///< points averaged into `position`
+  std::uint16_t fitted_at = 0;     ///< observations at the last plane fit
 };
 
 /// The plane a query point is matched to.
