@@ -84,7 +84,18 @@ void LocalMap::fit_planes(const std::vector<std::uint32_t>& touched,
         if (!p.has_plane) ++p.failed_fits;
       }
     }
+    voxels_[touched[i]].index_planes();
   });
+}
+
+void LocalMap::Voxel::index_planes() {
+  plane_positions.clear();
+  planes.clear();
+  for (const MapPoint& p : points)
+    if (p.has_plane) {
+      plane_positions.push_back(p.position);
+      planes.push_back({p.normal, p.offset});
+    }
 }
 
 void LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position) const {
@@ -174,18 +185,18 @@ bool LocalMap::match(const Eigen::Vector3d& query, double max_distance,
   const VoxelCoord home = voxel_of(query, inverse_voxel_);
   const VoxelCoord lo = voxel_of(query - Eigen::Vector3d::Constant(radius), inverse_voxel_);
   const VoxelCoord hi = voxel_of(query + Eigen::Vector3d::Constant(radius), inverse_voxel_);
-  const MapPoint* best = nullptr;
+  const PlaneMatch* best = nullptr;
   double best2 = radius * radius;
   const Eigen::Vector3d view = viewpoint - query;
   const auto search = [&](const VoxelCoord& c) {
     const std::uint32_t slot = index_.find(pack_voxel(c));
     if (slot == VoxelIndex::kNone) return;
-    for (const MapPoint& q : voxels_[slot].points) {
-      if (!q.has_plane) continue;
-      const double d2 = (q.position - query).squaredNorm();
-      if (d2 >= best2 || q.normal.dot(view) <= 0) continue;
+    const Voxel& v = voxels_[slot];
+    for (std::size_t k = 0; k < v.plane_positions.size(); ++k) {
+      const double d2 = (v.plane_positions[k] - query).squaredNorm();
+      if (d2 >= best2 || v.planes[k].normal.dot(view) <= 0) continue;
       best2 = d2;
-      best = &q;
+      best = &v.planes[k];
     }
   };
   // Distance along one axis from the query to the near face of the voxels
@@ -212,8 +223,7 @@ bool LocalMap::match(const Eigen::Vector3d& query, double max_distance,
     }
   }
   if (!best) return false;
-  match->normal = best->normal;
-  match->offset = best->offset;
+  *match = *best;
   return true;
 }
 

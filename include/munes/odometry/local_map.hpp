@@ -106,6 +106,12 @@ class LocalMap {
   struct Voxel {
     VoxelCoord coord;
     std::vector<MapPoint> points;
+    /// The points that have a plane, in the order of `points`, positions
+    /// apart from planes: match() reads a third of the memory it would in
+    /// `points` (and most candidates are rejected on their distance alone).
+    std::vector<Eigen::Vector3d> plane_positions;
+    std::vector<PlaneMatch> planes;
+    void index_planes();
   };
   void fit_planes(const std::vector<std::uint32_t>& touched,
                   const Eigen::Vector3d& sensor_position);
