@@ -106,9 +106,11 @@ class LocalMap {
   struct Voxel {
     VoxelCoord coord;
     std::vector<MapPoint> points;
-    /// The points that have a plane, in the order of `points`, positions
-    /// apart from planes: match() reads a third of the memory it would in
-    /// `points` (and most candidates are rejected on their distance alone).
+    /// A copy of the points that have a plane, in the order of `points`,
+    /// positions apart from planes: match() reads a third of the memory it
+    /// would in `points` (most candidates fail on their distance alone).
+    /// Rebuilt by fit_planes() for every voxel a scan touched, the only
+    /// voxels whose points or planes change.
     std::vector<Eigen::Vector3d> plane_positions;
     std::vector<PlaneMatch> planes;
     void index_planes();
