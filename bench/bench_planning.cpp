@@ -115,7 +115,8 @@ void BM_Leg5Floors1m(benchmark::State& state) {
   for (const auto& s : stops) nodes.push_back(f.planner.node_at(s, "stop"));
   std::size_t i = 0;
   for (auto _ : state) {
-    auto path = f.planner.search().shortest(nodes[i % 64], nodes[(i * 7 + 3) % 64], {i % 5, 4});
+    auto path = f.planner.search().shortest(nodes[i % 64], nodes[(i * 7 + 3) % 64],
+                                            {static_cast<int>(i % 5), 4});
     benchmark::DoNotOptimize(path);
     ++i;
   }

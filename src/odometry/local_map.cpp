@@ -37,7 +37,8 @@ void LocalMap::update(const std::vector<Eigen::Vector3d>& world_points,
     const std::uint32_t slot =
         index_.insert(pack_voxel(c), static_cast<std::uint32_t>(voxels_.size()), &inserted);
     if (inserted) {
-      voxels_.push_back({c, {}});
+      voxels_.emplace_back();
+      voxels_.back().coord = c;
       voxels_.back().points.reserve(capacity);
       is_touched.push_back(0);
     }
