@@ -121,9 +121,24 @@ bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
   int n = 0;
-  for (int dx = -reach; dx <= reach; ++dx)
-    for (int dy = -reach; dy <= reach; ++dy)
+  // Only the voxels whose box comes within the radius (a tenth of the 27 at
+  // 0.2 m in 0.5 m voxels); the rest hold no point that would count, so the
+  // sums, and the plane, are the same. The margin covers rounding.
+  const Eigen::Vector3d inside = point.position * inverse_voxel_ - c.cast<double>();
+  const auto gap = [&](int axis, int offset) {
+    if (offset == 0) return 0.0;
+    const double cells = offset > 0 ? offset - inside(axis) : inside(axis) - offset - 1.0;
+    return cells * config_.voxel_size;
+  };
+  const double reach2 = r2 * (1 + 1e-9);
+  for (int dx = -reach; dx <= reach; ++dx) {
+    const double gx2 = gap(0, dx) * gap(0, dx);
+    if (gx2 > reach2) continue;
+    for (int dy = -reach; dy <= reach; ++dy) {
+      const double gxy2 = gx2 + gap(1, dy) * gap(1, dy);
+      if (gxy2 > reach2) continue;
       for (int dz = -reach; dz <= reach; ++dz) {
+        if (gxy2 + gap(2, dz) * gap(2, dz) > reach2) continue;
         const std::uint32_t slot = index_.find(pack_voxel(c + VoxelCoord(dx, dy, dz)));
         if (slot == VoxelIndex::kNone) continue;
         for (const MapPoint& q : voxels_[slot].points) {
@@ -134,6 +149,8 @@ bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
           ++n;
         }
       }
+    }
+  }
   if (n < config_.min_normal_neighbors) return false;
   const Eigen::Vector3d mean = sum / n;
   const Eigen::Matrix3d covariance = outer / n - mean * mean.transpose();
