@@ -4,6 +4,7 @@
 // two arrays, which keeps neighbour look-ups (the inner loop of
 // registration) to one or two cache lines.
 #include <Eigen/Core>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -70,8 +71,12 @@ class VoxelIndex {
  private:
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // pack_voxel never makes it
 
+  // Fibonacci hashing: the product's top bits depend on every bit of the
+  // key. Its middle bits (as this took before) do not depend on x, packed
+  // highest: a row of voxels along x shared one home slot, and linear
+  // probing walked the row (a sixth of the plane look-up's time).
   std::size_t home(std::uint64_t key) const {
-    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
   }
   void grow() {
     std::vector<std::uint64_t> old_keys = std::move(keys_);
@@ -80,6 +85,7 @@ class VoxelIndex {
     keys_.assign(capacity, kEmpty);
     values_.assign(capacity, kNone);
     mask_ = capacity - 1;
+    shift_ = 64 - std::countr_zero(capacity);
     size_ = 0;
     for (std::size_t i = 0; i < old_keys.size(); ++i)
       if (old_keys[i] != kEmpty) insert(old_keys[i], old_values[i]);
@@ -88,6 +94,7 @@ class VoxelIndex {
   std::vector<std::uint64_t> keys_;
   std::vector<std::uint32_t> values_;
   std::size_t mask_ = 0;
+  int shift_ = 64;  ///< 64 - log2(capacity)
   std::size_t size_ = 0;
 };
 
