@@ -7,6 +7,29 @@
 
 namespace munes::odometry {
 
+namespace {
+
+/// Distance along each axis from a point to the near face of the voxel a
+/// given number of cells away (0 for the point's own voxel): a voxel whose
+/// box is further than a radius holds no point within it.
+class VoxelGaps {
+ public:
+  VoxelGaps(const Eigen::Vector3d& point, const VoxelCoord& home, double inverse_voxel,
+            double voxel_size)
+      : inside_(point * inverse_voxel - home.cast<double>()), voxel_size_(voxel_size) {}
+  double operator()(int axis, int offset) const {
+    if (offset == 0) return 0.0;
+    const double cells = offset > 0 ? offset - inside_(axis) : inside_(axis) - offset - 1.0;
+    return cells * voxel_size_;
+  }
+
+ private:
+  Eigen::Vector3d inside_;  ///< the point's place in its voxel, in [0, 1)
+  double voxel_size_;
+};
+
+}  // namespace
+
 LocalMap::LocalMap(const LocalMapConfig& config)
     : config_(config), inverse_voxel_(1.0 / config.voxel_size) {}
 
@@ -124,21 +147,17 @@ bool LocalMap::fit_plane(MapPoint& point, const Eigen::Vector3d& sensor_position
   // Only the voxels whose box comes within the radius (a tenth of the 27 at
   // 0.2 m in 0.5 m voxels); the rest hold no point that would count, so the
   // sums, and the plane, are the same. The margin covers rounding.
-  const Eigen::Vector3d inside = point.position * inverse_voxel_ - c.cast<double>();
-  const auto gap = [&](int axis, int offset) {
-    if (offset == 0) return 0.0;
-    const double cells = offset > 0 ? offset - inside(axis) : inside(axis) - offset - 1.0;
-    return cells * config_.voxel_size;
-  };
+  const VoxelGaps gap(point.position, c, inverse_voxel_, config_.voxel_size);
   const double reach2 = r2 * (1 + 1e-9);
   for (int dx = -reach; dx <= reach; ++dx) {
-    const double gx2 = gap(0, dx) * gap(0, dx);
+    const double gx = gap(0, dx), gx2 = gx * gx;
     if (gx2 > reach2) continue;
     for (int dy = -reach; dy <= reach; ++dy) {
-      const double gxy2 = gx2 + gap(1, dy) * gap(1, dy);
+      const double gy = gap(1, dy), gxy2 = gx2 + gy * gy;
       if (gxy2 > reach2) continue;
       for (int dz = -reach; dz <= reach; ++dz) {
-        if (gxy2 + gap(2, dz) * gap(2, dz) > reach2) continue;
+        const double gz = gap(2, dz);
+        if (gxy2 + gz * gz > reach2) continue;
         const std::uint32_t slot = index_.find(pack_voxel(c + VoxelCoord(dx, dy, dz)));
         if (slot == VoxelIndex::kNone) continue;
         for (const MapPoint& q : voxels_[slot].points) {
@@ -217,24 +236,16 @@ bool LocalMap::match(const Eigen::Vector3d& query, double max_distance,
       best = &v.planes[k];
     }
   };
-  // Distance along one axis from the query to the near face of the voxels
-  // with index k (0 for the query's own).
-  const Eigen::Vector3d inside = query * inverse_voxel_ - home.cast<double>();  // in [0, 1)
-  const auto gap = [&](int axis, int k) {
-    const int offset = k - home(axis);
-    if (offset == 0) return 0.0;
-    const double cells = offset > 0 ? offset - inside(axis) : inside(axis) - offset - 1.0;
-    return cells * config_.voxel_size;
-  };
+  const VoxelGaps gap(query, home, inverse_voxel_, config_.voxel_size);
   search(home);
   for (int x = lo.x(); x <= hi.x(); ++x) {
-    const double gx = gap(0, x), gx2 = gx * gx;
+    const double gx = gap(0, x - home.x()), gx2 = gx * gx;
     if (gx2 >= best2) continue;
     for (int y = lo.y(); y <= hi.y(); ++y) {
-      const double gy = gap(1, y), gxy2 = gx2 + gy * gy;
+      const double gy = gap(1, y - home.y()), gxy2 = gx2 + gy * gy;
       if (gxy2 >= best2) continue;
       for (int z = lo.z(); z <= hi.z(); ++z) {
-        const double gz = gap(2, z);
+        const double gz = gap(2, z - home.z());
         if (gxy2 + gz * gz >= best2 || (x == home.x() && y == home.y() && z == home.z())) continue;
         search({x, y, z});
       }
