@@ -3,6 +3,7 @@
 // the adaptive threshold's lever arm.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "munes/odometry/adaptive_threshold.hpp"
@@ -113,4 +114,77 @@ TEST(Enclosure, AShortStayKeepsTheMap) {
   const OdometryStep step = odometry.process(still_scan(corridor, out, 1.1));
   EXPECT_FALSE(step.enclosed);
   EXPECT_FALSE(step.map_restart);
+}
+
+namespace {
+
+/// A room (a 3 x 2.4 m landing by default) seen from 0.7 m above its floor:
+/// a map of it from one view, turned `tilt` about x around the sensor (as a
+/// drifting estimate would have built it), and a second, noisy scan.
+struct TiltedMapScene {
+  sim::RayCaster caster;
+  Eigen::Isometry3d at;
+  Eigen::Isometry3d tilted;
+  LocalMap map{test::one_view_map_config()};
+  std::vector<Eigen::Vector3d> source;
+
+  explicit TiltedMapScene(double tilt, double x = 3.0, double y = 2.4)
+      : caster(box_of(x, y)),
+        at(Eigen::Translation3d(x / 2 - 0.1, y / 2 - 0.1, 0.7) * Eigen::Isometry3d::Identity()) {
+    const Eigen::Isometry3d turn = Eigen::Translation3d(at.translation()) *
+                                   Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()) *
+                                   Eigen::Translation3d(-at.translation());
+    tilted = turn * at;
+    std::vector<Eigen::Vector3d> world =
+        positions(crop_scan(test::still_scan(caster, at, 0.01, 0.4, 3), {}).points);
+    for (Eigen::Vector3d& p : world) p = tilted * p;
+    map.update(voxel_downsample(world, 0.05), at.translation());
+    source = voxel_downsample(positions(crop_scan(still_scan(caster, at, 0), {}).points), 0.1);
+  }
+
+  RegistrationResult register_from(const Eigen::Isometry3d& start, double level_weight,
+                                   double plumb_weight) const {
+    RegistrationPriors priors;
+    priors.upright.level_weight = level_weight;
+    priors.upright.plumb_weight = plumb_weight;
+    return register_scan(source, map, start, 0.5, 0.05, {}, priors);
+  }
+};
+
+double tilt_deg(const Eigen::Isometry3d& pose) {
+  return std::acos(std::clamp(pose.linear()(2, 2), -1.0, 1.0)) * 180 / M_PI;
+}
+
+}  // namespace
+
+TEST(UprightSurfacesPrior, HoldsTheScanToGravityWhereTheMapTilts) {
+  const TiltedMapScene landing(2.0 * M_PI / 180);
+  const RegistrationResult free = landing.register_from(landing.tilted, 0, 0);
+  ASSERT_FALSE(free.failed);
+  EXPECT_GT(tilt_deg(free.pose), 1.5);  // the map's tilt
+  // The landing's floor is nearer than the lowest ring reaches (2.6 m):
+  // its walls alone hold the scan.
+  const RegistrationResult plumb = landing.register_from(landing.tilted, 0, 1e4);
+  ASSERT_FALSE(plumb.failed);
+  EXPECT_LT(tilt_deg(plumb.pose), 0.2);
+  EXPECT_NEAR(tilt_deg(landing.register_from(landing.tilted, 1e4, 0).pose), tilt_deg(free.pose),
+              1e-9);  // no level surface in view
+  // In a 6 x 5 m room the floor is seen, and alone holds the scan too.
+  const TiltedMapScene room(2.0 * M_PI / 180, 6.0, 5.0);
+  EXPECT_GT(tilt_deg(room.register_from(room.tilted, 0, 0).pose), 1.5);
+  EXPECT_LT(tilt_deg(room.register_from(room.tilted, 1e4, 0).pose), 0.2);
+}
+
+TEST(UprightSurfacesPrior, LeavesAnUprightMapUpright) {
+  // The kernel's weights are not used in the groups: they would pick the
+  // points whose noise leans a wall with a tilted map (and held this scan at
+  // -1 deg against the 2 deg map). With an upright map, the answer keeps
+  // its position and is no more tilted than without the prior.
+  const TiltedMapScene landing(0.0);
+  const RegistrationResult free = landing.register_from(landing.at, 0, 0);
+  const RegistrationResult held = landing.register_from(landing.at, 10, 10);
+  ASSERT_FALSE(free.failed);
+  ASSERT_FALSE(held.failed);
+  EXPECT_LT(tilt_deg(held.pose), std::max(0.15, tilt_deg(free.pose)));
+  EXPECT_LT((held.pose.translation() - free.pose.translation()).norm(), 5e-3);
 }

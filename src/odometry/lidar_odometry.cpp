@@ -195,6 +195,7 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
               ? fit_ground_plane(p.frame, predicted.linear(), config_.ground)
               : std::nullopt;
       step.level_floor = ground.has_value();
+      priors.upright = ground ? UprightSurfacesPrior{} : config_.upright;
       // No floor in view (a stairwell): hold roll and pitch softly where
       // they were, not where the constant-rate model takes them; the walls
       // constrain them weakly there (a VLP-16 sees a 0.5 m strip of a wall

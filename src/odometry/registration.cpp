@@ -3,7 +3,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <unordered_map>
 
 namespace munes::odometry {
 
@@ -16,6 +18,10 @@ struct NormalEquations {
   double weight_sum = 0;
   double weighted_squares = 0;  ///< sum w r^2
   double lever_squares = 0;     ///< sum w |p - sensor|^2
+  /// The upright-surfaces term (UprightSurfacesPrior), rotation block,
+  /// weighted: its part of `hessian` and `gradient` after add_priors().
+  Eigen::Matrix3d upright_hessian = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d upright_gradient = Eigen::Vector3d::Zero();
   std::size_t count = 0;
   std::size_t inliers = 0;  ///< |r| within twice the kernel scale
 
@@ -35,7 +41,53 @@ struct NormalEquations {
 struct Correspondence {
   Eigen::Vector3d source;
   PlaneMatch plane;
+  int upright_group = -1;  ///< upright surface it lies on (UprightSurfacesPrior), or -1
 };
+
+/// Sums over one upright group's points (sensor origin, world axes).
+struct UprightGroup {
+  bool level = true;  ///< a level surface; else a plumb one
+  std::size_t count = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d squares = Eigen::Matrix3d::Zero();
+};
+
+/// Groups the matches on near-level and near-plumb map planes by surface:
+/// the cell of the matched point and the plane's height (level) or facing
+/// (plumb), taken at the point's foot on the plane, so a group does not cut
+/// off the point's noise across it. Returns the groups, empty.
+std::vector<UprightGroup> assign_upright_groups(std::vector<Correspondence>& matches,
+                                                const Eigen::Isometry3d& pose,
+                                                const UprightSurfacesPrior& prior) {
+  std::vector<UprightGroup> groups;
+  if (!prior.active()) return groups;
+  const double min_level_nz = std::cos(prior.max_tilt), max_plumb_nz = std::sin(prior.max_tilt);
+  std::unordered_map<std::int64_t, int> ids;
+  const auto bin = [](double v, double side) {
+    return static_cast<std::int64_t>(std::floor(v / side)) & 0xFFFFF;
+  };
+  for (Correspondence& c : matches) {
+    const Eigen::Vector3d& n = c.plane.normal;
+    const bool level = std::abs(n.z()) >= min_level_nz;
+    if (level ? prior.level_weight <= 0 : std::abs(n.z()) > max_plumb_nz || prior.plumb_weight <= 0)
+      continue;
+    // The point's foot on the plane: a cell border along a wall would
+    // otherwise split its points by their own noise across it, and each
+    // half would lean less than the wall (towards the pose's tilt).
+    const Eigen::Vector3d q = pose * c.source;
+    const Eigen::Vector3d p = q - (n.dot(q) - c.plane.offset) * n;
+    // Level: the plane's height; plumb: its facing.
+    const std::int64_t third =
+        level ? bin(p.z(), prior.height_bin)
+              : bin(std::atan2(n.y(), n.x()) + M_PI, 2 * M_PI / prior.facing_bins);
+    const std::int64_t key = (bin(p.x(), prior.cell) << 42) | (bin(p.y(), prior.cell) << 22) |
+                             (third << 2) | (level ? 1 : 0);
+    const auto [it, added] = ids.try_emplace(key, static_cast<int>(groups.size()));
+    if (added) groups.push_back({level});
+    c.upright_group = it->second;
+  }
+  return groups;
+}
 
 std::vector<Correspondence> find_correspondences(const std::vector<Eigen::Vector3d>& source,
                                                  const LocalMap& map, const Eigen::Isometry3d& pose,
@@ -59,8 +111,44 @@ std::vector<Correspondence> find_correspondences(const std::vector<Eigen::Vector
   return out;
 }
 
+/// The upright-surfaces term: each group's points q_i (q = p - sensor) about
+/// their mean c, residual r_i = n . (q_i - c) for the group's upright normal
+/// n (the vertical, or the horizontal facing that fits best). A rotation
+/// increment theta moves q by theta x q, so d r_i / d theta = (q_i - c) x n =
+/// B (q_i - c) with B = -[n]x; summed over a group with scatter S,
+/// H = B S B^T and g = B S n. Only roll and pitch are kept (yaw is the map's).
+void add_upright_groups(const std::vector<UprightGroup>& groups, const UprightSurfacesPrior& prior,
+                        NormalEquations& eq) {
+  for (const UprightGroup& g : groups) {
+    if (g.count < prior.min_points) continue;
+    const Eigen::Vector3d mean = g.sum / static_cast<double>(g.count);
+    const Eigen::Matrix3d scatter = g.squares - g.sum * mean.transpose();
+    Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+    if (!g.level) {
+      // The facing across which the points spread least.
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(scatter.topLeftCorner<2, 2>());
+      n << eig.eigenvectors().col(0), 0;
+    }
+    const double max_rms = g.level ? prior.max_level_rms : prior.max_plumb_rms;
+    if (n.dot(scatter * n) > max_rms * max_rms * static_cast<double>(g.count)) continue;
+    Eigen::Matrix3d B;
+    B << 0, n.z(), -n.y(), -n.z(), 0, n.x(), n.y(), -n.x(), 0;
+    Eigen::Matrix3d H = B * scatter * B.transpose();
+    Eigen::Vector3d grad = B * (scatter * n);
+    H.row(2).setZero();
+    H.col(2).setZero();
+    grad(2) = 0;
+    const double weight = g.level ? prior.level_weight : prior.plumb_weight;
+    eq.upright_hessian.noalias() += weight * H;
+    eq.upright_gradient.noalias() += weight * grad;
+  }
+}
+
+/// `groups` come empty from assign_upright_groups() and are summed here.
 NormalEquations build_normal_equations(const std::vector<Correspondence>& matches,
-                                       const Eigen::Isometry3d& pose, double kernel_scale) {
+                                       const Eigen::Isometry3d& pose, double kernel_scale,
+                                       std::vector<UprightGroup> groups,
+                                       const UprightSurfacesPrior& upright) {
   const Eigen::Vector3d sensor = pose.translation();
   const double k2 = kernel_scale * kernel_scale;
   NormalEquations eq;
@@ -80,7 +168,18 @@ NormalEquations build_normal_equations(const std::vector<Correspondence>& matche
     eq.lever_squares += w * lever.squaredNorm();
     ++eq.count;
     eq.inliers += r * r <= 4 * k2;
+    // Unweighted: the kernel's weight depends on the point's noise across
+    // the map's plane, and where the map leans the weights would pick the
+    // points whose noise leans the group with it (a 2 deg map held a scan
+    // at -1 deg instead of 0).
+    if (c.upright_group >= 0) {
+      UprightGroup& g = groups[c.upright_group];
+      ++g.count;
+      g.sum.noalias() += lever;
+      g.squares.noalias() += lever * lever.transpose();
+    }
   }
+  if (!groups.empty()) add_upright_groups(groups, upright, eq);
   return eq;
 }
 
@@ -121,6 +220,8 @@ void add_priors(const RegistrationPriors& priors, const Eigen::Isometry3d& pose,
   eq.gradient.head<3>() += position * (t - priors.position.position);
   if (priors.level.weight > 0)
     add_level_prior(priors.level, pose, priors.level.weight * weight_sum * lever * lever, eq);
+  eq.hessian.bottomRightCorner<3, 3>() += eq.upright_hessian;
+  eq.gradient.tail<3>() += eq.upright_gradient;
 }
 
 }  // namespace
@@ -141,8 +242,10 @@ RegistrationResult register_scan(const std::vector<Eigen::Vector3d>& source, con
   // fixed matches (nearly linear, so a few steps suffice), which is far
   // cheaper than searching the map again every step.
   for (int outer = 0; outer < config.max_iterations; ++outer) {
-    const std::vector<Correspondence> matches =
+    std::vector<Correspondence> matches =
         find_correspondences(source, map, result.pose, max_correspondence_distance);
+    const std::vector<UprightGroup> groups =
+        assign_upright_groups(matches, result.pose, priors.upright);
     result.correspondences = matches.size();
     if (matches.size() < config.min_correspondences) {
       result.failed = true;
@@ -151,7 +254,8 @@ RegistrationResult register_scan(const std::vector<Eigen::Vector3d>& source, con
     }
     const Eigen::Isometry3d before = result.pose;
     for (int inner = 0; inner < config.inner_iterations; ++inner) {
-      NormalEquations eq = build_normal_equations(matches, result.pose, kernel_scale);
+      NormalEquations eq =
+          build_normal_equations(matches, result.pose, kernel_scale, groups, priors.upright);
       const double lever = std::sqrt(eq.lever_squares / eq.weight_sum);
       // Degeneracy is the scan's own (what the geometry constrains); the
       // step is solved with the altitude prior added.

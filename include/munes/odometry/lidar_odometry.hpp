@@ -117,6 +117,15 @@ struct OdometryConfig {
   /// on 6 stairs runs: 0.001 cut the worst RPE from 1.8 to 0.9 %; 0.005 and
   /// a hold at the constant-rate prediction made things worse.
   double attitude_hold_weight = 0.001;
+  /// Where no floor is seen, the level and plumb surfaces in view hold roll
+  /// and pitch to gravity (registration.hpp). In stairwells the local map,
+  /// built from the drifting estimate, let them drift 2-4 deg (tower5 stairs
+  /// 9: 3.8 deg of roll on a landing, 0.3 m of z with it). Measured on the
+  /// 30 stairs runs (3 buildings x 10 seeds), RPE mean / worst: without
+  /// 0.470 / 0.959 %, weights 1: 0.41 / 0.97, 3: 0.326 / 0.657, 10: 0.347 /
+  /// 0.748. Where the floor is seen its own prior holds them (adding this
+  /// there too made no difference beyond chance).
+  UprightSurfacesPrior upright{.level_weight = 3, .plumb_weight = 3};
   /// A closed lift car, detected as in the paper by the mean squared point
   /// distance (include/munes/baro/elevator_ride.hpp), but tighter: the
   /// paper's 2.5 m^2 with its 4 s minimum decides rides afterwards, while

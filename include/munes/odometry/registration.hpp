@@ -48,10 +48,37 @@ struct PositionPrior {
   double weight = 0;
 };
 
+/// Buildings are upright: floors, landings and treads are level and walls
+/// plumb. The scan points matched to near-horizontal or near-vertical map
+/// planes are grouped by surface (a horizontal cell, the plane's height or
+/// facing), and each group is pulled onto a plane through its own mean whose
+/// normal is the world's vertical (level) or horizontal (plumb, facing
+/// fitted). Only the groups' shapes count, not where the map puts them, so
+/// this holds roll and pitch to gravity where the map, built from the
+/// drifting estimate, tilts with it (a stairwell, where no floor patch is
+/// wide enough for LevelPrior). Weighted per point relative to a map
+/// correspondence (0: off); it acts on roll and pitch only.
+struct UprightSurfacesPrior {
+  double level_weight = 0;
+  double plumb_weight = 0;
+  double max_tilt = 10.0 * 3.14159265358979 / 180;  ///< of a map plane from upright [rad]
+  double cell = 1.0;                                ///< horizontal side of a group [m]
+  double height_bin = 0.1;                          ///< of a level plane's height [m]
+  int facing_bins = 12;                             ///< of a wall's facing
+  /// A group more spread across its upright plane is not one surface (a
+  /// step's edge, a ramp) [m]: floors are seen at grazing angles, walls
+  /// head-on with the full 3 cm range noise.
+  double max_level_rms = 0.03;
+  double max_plumb_rms = 0.05;
+  std::size_t min_points = 4;
+  bool active() const { return level_weight > 0 || plumb_weight > 0; }
+};
+
 struct RegistrationPriors {
   AltitudePrior altitude;
   LevelPrior level;
   PositionPrior position;
+  UprightSurfacesPrior upright;
 };
 
 struct RegistrationResult {
