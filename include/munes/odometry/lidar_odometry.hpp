@@ -54,15 +54,15 @@ struct OdometryConfig {
   /// caps the search too). 0.25 m lost track on stairs.
   double max_correspondence_distance = 1.0;
   bool deskew = true;
-  /// Where the geometry does not constrain vertical motion the prediction
-  /// keeps the altitude instead of extrapolating a vertical velocity. Off:
-  /// inside a closed car the enclosure hold (below) already holds the pose,
-  /// and at the top of a flight, where the floor ahead is seen edge-on (z
-  /// information 0.001), the hold stopped the climb 0.1 m early and the
-  /// landing floor went into the map 0.2 m low (7 of 10 building1 tours:
-  /// stairs dz 0.19-0.20 m, RPE 0.49 / 0.61 % mean / worst; without the
-  /// hold 0.03-0.13 m, 0.26 / 0.33 %; lift rides still 0.000 m).
-  bool hold_unconstrained_vertical = false;
+  /// Where the geometry does not constrain vertical motion (inside a closed
+  /// lift car) the prediction keeps the altitude instead of extrapolating a
+  /// vertical velocity: the barometer, not the LiDAR, sees the ride. It cuts
+  /// both ways on stairs (session 8, BENCHMARKS.md): at the top of a flight,
+  /// the floor ahead edge-on, it stops the climb early (7 of 10 building1
+  /// tours: dz 0.2 m; 0.03-0.13 m without it), on a walled landing after a
+  /// descent it stops the descent running on (without it: building1 stairs
+  /// 1, campus and tower5 tours 4: dz 0.25-0.55 m).
+  bool hold_unconstrained_vertical = true;
   /// Largest vertical speed the prediction extrapolates [m/s]: stairs at
   /// 0.35 m/s horizontally climb about 0.2 m/s.
   double max_vertical_speed = 0.3;
