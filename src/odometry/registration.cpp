@@ -44,6 +44,14 @@ struct Correspondence {
   int upright_group = -1;  ///< upright surface it lies on (UprightSurfacesPrior), or -1
 };
 
+/// -[n]x: theta x n = -[n]x theta, how a small rotation theta moves the
+/// direction n (the level prior and the upright-surfaces term both need it).
+Eigen::Matrix3d minus_cross_matrix(const Eigen::Vector3d& n) {
+  Eigen::Matrix3d m;
+  m << 0, n.z(), -n.y(), -n.z(), 0, n.x(), n.y(), -n.x(), 0;
+  return m;
+}
+
 /// Sums over one upright group's points (sensor origin, world axes).
 struct UprightGroup {
   bool level = true;  ///< a level surface; else a plumb one
@@ -131,8 +139,7 @@ void add_upright_groups(const std::vector<UprightGroup>& groups, const UprightSu
     }
     const double max_rms = g.level ? prior.max_level_rms : prior.max_plumb_rms;
     if (n.dot(scatter * n) > max_rms * max_rms * static_cast<double>(g.count)) continue;
-    Eigen::Matrix3d B;
-    B << 0, n.z(), -n.y(), -n.z(), 0, n.x(), n.y(), -n.x(), 0;
+    const Eigen::Matrix3d B = minus_cross_matrix(n);
     Eigen::Matrix3d H = B * scatter * B.transpose();
     Eigen::Vector3d grad = B * (scatter * n);
     H.row(2).setZero();
@@ -202,8 +209,7 @@ Eigen::Isometry3d apply_increment(const Eigen::Isometry3d& pose, const Vector6d&
 void add_level_prior(const LevelPrior& level, const Eigen::Isometry3d& pose, double weight,
                      NormalEquations& eq) {
   const Eigen::Vector3d n = pose.linear() * level.normal;
-  Eigen::Matrix<double, 2, 3> J;
-  J << 0, n.z(), -n.y(), -n.z(), 0, n.x();
+  const Eigen::Matrix<double, 2, 3> J = minus_cross_matrix(n).topRows<2>();
   const Eigen::Vector2d r(n.x(), n.y());
   eq.hessian.bottomRightCorner<3, 3>().noalias() += weight * J.transpose() * J;
   eq.gradient.tail<3>().noalias() += weight * J.transpose() * r;
