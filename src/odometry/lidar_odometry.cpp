@@ -109,13 +109,12 @@ Eigen::Isometry3d LidarOdometry::predicted_motion(double dt) const {
   // Constant velocity: the last inter-scan motion, rescaled to this gap.
   Eigen::Isometry3d motion = last_motion_dt_ > 0 ? scale_motion(last_motion_, dt / last_motion_dt_)
                                                  : Eigen::Isometry3d::Identity();
-  // The robot climbs at most stairs speed: a larger predicted vertical
-  // velocity is a registration error (a step up) that must not carry on.
   Eigen::Vector3d world_step = pose_.linear() * motion.translation();
-  const double max_rise = config_.max_vertical_speed * dt;
-  world_step.z() = std::clamp(world_step.z(), -max_rise, max_rise);
-  // Where the geometry leaves z free (a closed lift car), hold the altitude.
-  if (config_.hold_unconstrained_vertical && vertical_unconstrained_) world_step.z() = 0;
+  // z where the scan may not say it: held while level, see vertical_motion.hpp.
+  const VerticalMotionState vertical{.unconstrained = vertical_unconstrained_,
+                                     .tilt_deg = robot_tilt_deg(pose_.linear(), mount_rotation_),
+                                     .mean_speed = mean_vertical_speed_};
+  world_step.z() = predicted_vertical_step(world_step, dt, vertical, config_.vertical);
   motion.translation() = pose_.linear().transpose() * world_step;
   return motion;
 }
@@ -176,9 +175,11 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     // is then up, and the level prior does not pull the first scans over.
     const std::optional<GroundPlane> ground =
         fit_ground_plane(prepared.frame, pose_.linear(), config_.ground);
-    if (ground)
+    if (ground) {
       pose_.linear() = Eigen::Quaterniond::FromTwoVectors(ground->normal, Eigen::Vector3d::UnitZ())
                            .toRotationMatrix();
+      mount_rotation_ = pose_.linear();
+    }
   }
   const Eigen::Isometry3d predicted = step.enclosed ? pose_ : pose_ * motion;
   Eigen::Isometry3d pose = predicted;
@@ -367,6 +368,8 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     summary_.path_length_m += measured.translation().norm();
     // The velocity model follows the measured one within the acceleration limit.
     Eigen::Vector3d velocity = pose_.linear() * measured.translation() / dt;
+    const double share = std::min(1.0, dt / config_.vertical.mean_speed_time_constant);
+    mean_vertical_speed_ += share * (velocity.z() - mean_vertical_speed_);
     // Only as much of it as the scan observed (a held or unregistered pose
     // is taken as it is).
     const Eigen::Matrix3d& information = step.translation_information;

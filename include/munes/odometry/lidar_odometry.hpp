@@ -14,6 +14,7 @@
 #include "munes/odometry/local_map.hpp"
 #include "munes/odometry/preprocessing.hpp"
 #include "munes/odometry/registration.hpp"
+#include "munes/odometry/vertical_motion.hpp"
 
 namespace munes::odometry {
 
@@ -54,18 +55,9 @@ struct OdometryConfig {
   /// caps the search too). 0.25 m lost track on stairs.
   double max_correspondence_distance = 1.0;
   bool deskew = true;
-  /// Where the geometry does not constrain vertical motion (inside a closed
-  /// lift car) the prediction keeps the altitude instead of extrapolating a
-  /// vertical velocity: the barometer, not the LiDAR, sees the ride. It cuts
-  /// both ways on stairs (session 8, BENCHMARKS.md): at the top of a flight,
-  /// the floor ahead edge-on, it stops the climb early (7 of 10 building1
-  /// tours: dz 0.2 m; 0.03-0.13 m without it), on a walled landing after a
-  /// descent it stops the descent running on (without it: building1 stairs
-  /// 1, campus and tower5 tours 4: dz 0.25-0.55 m).
-  bool hold_unconstrained_vertical = true;
-  /// Largest vertical speed the prediction extrapolates [m/s]: stairs at
-  /// 0.35 m/s horizontally climb about 0.2 m/s.
-  double max_vertical_speed = 0.3;
+  /// Vertical motion of the prediction: held where z is free and the robot
+  /// level, limited in speed and slope.
+  VerticalMotionConfig vertical;
   /// Largest change of the predicted velocity a second [m/s^2]. Walking
   /// robots accelerate at ~1 m/s^2; a registration that jumps (campus: 0.27 m
   /// in one scan stepping out of a doorway into a corridor, where x is
@@ -241,6 +233,10 @@ class LidarOdometry {
   double last_motion_dt_ = 0;
   double last_stamp_ = 0;
   bool vertical_unconstrained_ = false;
+  double mean_vertical_speed_ = 0;  ///< world z, low-passed over steps [m/s]
+  /// Sensor attitude of the first scan, levelled on its floor: the robot's
+  /// level, so that a mount tilt does not count as the robot's pitch.
+  Eigen::Matrix3d mount_rotation_ = Eigen::Matrix3d::Identity();
   bool enclosed_ = false;
   double last_inlier_share_ = 0;  ///< matched points / source points, last scan
   double enclosed_since_ = 0;

@@ -1,0 +1,62 @@
+#pragma once
+// How far the constant-velocity prediction may carry a ground robot up or
+// down between two scans. Where the scan constrains z the registration
+// corrects the prediction; where it does not (a closed lift car, a walled
+// stair landing, the floor ahead seen edge-on at the top of a flight) the
+// prediction alone decides z, and a velocity carried on there is drift.
+#include <Eigen/Core>
+
+namespace munes::odometry {
+
+struct VerticalMotionConfig {
+  /// A level robot is not climbing: its predicted altitude is held. A ground
+  /// robot changes level on stairs, pitched, or in a lift car, where the
+  /// pose is held anyway and the barometer sees the ride. Where the scan
+  /// constrains z the registration still measures any vertical motion (the
+  /// altitude prior at the prediction is weak); where it barely does (a
+  /// walled landing, z information 0.01) a predicted velocity let the
+  /// registration drift build on itself: 0.2 m on a landing in building1
+  /// stairs 7, and the descent's velocity running on after a flight
+  /// (building1 stairs 1: 0.38 m in 3 s).
+  bool hold_when_level = true;
+  /// "Level": the robot's up axis within this of the vertical [deg]. On a
+  /// flight a robot pitches by several degrees; coming over the top with the
+  /// floor ahead seen edge-on (z free) it still pitches and still climbs (a
+  /// hold wherever z was free stopped that climb 0.1 m early: 7 of 10
+  /// building1 tours with 0.2 m of stairs dz error, session 8).
+  double level_max_tilt_deg = 1.5;
+  /// Pitched with z free, the prediction climbs at the mean vertical speed
+  /// of about this last time [s], a step's period on stairs: the last
+  /// scan's rate swings with each step (0.012 to 0.033 m a scan).
+  double mean_speed_time_constant = 1.0;
+  /// Largest vertical speed predicted [m/s]: stairs at 0.35 m/s horizontally
+  /// climb about 0.2 m/s; faster is a registration error (a step up).
+  double max_speed = 0.3;
+  /// Largest vertical over horizontal step predicted: a ground robot climbs
+  /// only by moving over the ground (stairs ~0.7, with the step bounce up to
+  /// ~1; a lift car is held apart). Turning on a landing with z free, a
+  /// velocity the registration drifted into carried on (building1 stairs 1:
+  /// 0.14 m). 0: no limit.
+  double max_climb_slope = 1.2;
+};
+
+/// What the odometry knows of the robot's vertical motion before a scan.
+struct VerticalMotionState {
+  bool unconstrained = false;  ///< the last scan left z free
+  double tilt_deg = 0;         ///< of the robot's up axis from the vertical
+  double mean_speed = 0;       ///< low-passed world vertical speed [m/s]
+};
+
+/// The world z of the predicted step, from the constant-velocity world step
+/// `world_step` over `dt` seconds, held, carried at the mean speed and
+/// limited as the config says.
+double predicted_vertical_step(const Eigen::Vector3d& world_step, double dt,
+                               const VerticalMotionState& state,
+                               const VerticalMotionConfig& config);
+
+/// Angle of the robot's up axis from the world vertical [deg], for a sensor
+/// at attitude `sensor` mounted at `mount` (the sensor's attitude with the
+/// robot level): a mount tilt is not a pitch.
+double robot_tilt_deg(const Eigen::Matrix3d& sensor, const Eigen::Matrix3d& mount);
+
+}  // namespace munes::odometry

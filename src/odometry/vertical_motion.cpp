@@ -1,0 +1,30 @@
+#include "munes/odometry/vertical_motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace munes::odometry {
+
+double predicted_vertical_step(const Eigen::Vector3d& world_step, double dt,
+                               const VerticalMotionState& state,
+                               const VerticalMotionConfig& config) {
+  double z = world_step.z();
+  if (config.hold_when_level && state.tilt_deg <= config.level_max_tilt_deg)
+    z = 0;
+  else if (state.unconstrained)
+    z = state.mean_speed * dt;
+  const double max_rise = config.max_speed * dt;
+  z = std::clamp(z, -max_rise, max_rise);
+  if (config.max_climb_slope > 0) {
+    const double max_climb = config.max_climb_slope * world_step.head<2>().norm();
+    z = std::clamp(z, -max_climb, max_climb);
+  }
+  return z;
+}
+
+double robot_tilt_deg(const Eigen::Matrix3d& sensor, const Eigen::Matrix3d& mount) {
+  const double up_z = (sensor * mount.transpose()).col(2).z();
+  return std::acos(std::clamp(up_z, -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+}  // namespace munes::odometry
