@@ -42,14 +42,47 @@ TEST(VerticalMotion, ALevelRobotIsHeldAndAPitchedOneWithFreeZClimbsAtTheMeanRate
   EXPECT_DOUBLE_EQ(predicted_vertical_step(step, kDt, level_free, kConfig), 0.0);
   const VerticalMotionState level{.unconstrained = false, .tilt_deg = 1.0, .mean_speed = 0.22};
   EXPECT_DOUBLE_EQ(predicted_vertical_step(step, kDt, level, kConfig), 0.0);
-  const VerticalMotionState pitched{.unconstrained = true, .tilt_deg = 9.0, .mean_speed = 0.22};
+  // Pitched, the pitch suggesting 1 cm up: the mean rate agrees and is faster.
+  const VerticalMotionState pitched{
+      .unconstrained = true, .tilt_deg = 9.0, .mean_speed = 0.22, .pitch_rise = 0.01};
   EXPECT_NEAR(predicted_vertical_step(step, kDt, pitched, kConfig), 0.022, 1e-15);
   // The mean rate obeys the same limits (slope 1.2 x 0.01 m here).
   EXPECT_NEAR(predicted_vertical_step({0.01, 0, 0}, kDt, pitched, kConfig), 0.012, 1e-15);
   VerticalMotionConfig no_hold = kConfig;
   no_hold.hold_when_level = false;
+  no_hold.use_pitch_rise = false;
   EXPECT_DOUBLE_EQ(predicted_vertical_step(step, kDt, level, no_hold), 0.012);
   EXPECT_NEAR(predicted_vertical_step(step, kDt, level_free, no_hold), 0.022, 1e-15);
+}
+
+TEST(VerticalMotion, ThePitchSaysWhichWay) {
+  const Eigen::Vector3d step(0.035, 0, 0.012);
+  // Leaving a landing nose down with z free: the mean rate (0) says nothing.
+  VerticalMotionState leaving{
+      .unconstrained = true, .tilt_deg = 5.0, .mean_speed = 0, .pitch_rise = -0.006};
+  EXPECT_DOUBLE_EQ(predicted_vertical_step(step, kDt, leaving, kConfig), -0.006);
+  leaving.mean_speed = 0.05;  // up, against the pitch
+  EXPECT_DOUBLE_EQ(predicted_vertical_step(step, kDt, leaving, kConfig), -0.006);
+  leaving.mean_speed = -0.03;  // agrees, slower than the pitch says
+  EXPECT_DOUBLE_EQ(predicted_vertical_step(step, kDt, leaving, kConfig), -0.006);
+  // Where the scan measures z the velocity stands, unless it goes against the pitch.
+  const VerticalMotionState measured{
+      .unconstrained = false, .tilt_deg = 10.0, .mean_speed = 0, .pitch_rise = -0.006};
+  EXPECT_DOUBLE_EQ(predicted_vertical_step({0.035, 0, -0.02}, kDt, measured, kConfig), -0.02);
+  EXPECT_DOUBLE_EQ(predicted_vertical_step({0.035, 0, 0.02}, kDt, measured, kConfig), -0.006);
+}
+
+TEST(VerticalMotion, GroundSlopeAndClimbGain) {
+  const double a = 10 * M_PI / 180;
+  const Eigen::Vector3d up(-std::sin(a), 0, std::cos(a));  // nose up, facing +x
+  EXPECT_NEAR(ground_slope_along(up, {1, 0}), std::tan(a), 1e-15);
+  EXPECT_NEAR(ground_slope_along(up, {-1, 0}), -std::tan(a), 1e-15);
+  EXPECT_NEAR(ground_slope_along(up, {0, 1}), 0.0, 1e-15);
+  ClimbGain gain(1e-3);
+  EXPECT_DOUBLE_EQ(gain.value(), 1.0);
+  // A body that pitches with half the slope climbs twice what its pitch shows.
+  for (int i = 0; i < 100; ++i) gain.add(0.01, 0.02);
+  EXPECT_NEAR(gain.value(), (100 * 0.0002 + 1e-3) / (100 * 0.0001 + 1e-3), 1e-12);
 }
 
 TEST(VerticalMotion, TiltIsTheRobotsNotTheMounts) {

@@ -105,6 +105,14 @@ void LidarOdometry::update_enclosure(const Scan& scan, OdometryStep* step) {
   if (enclosed_) ++summary_.enclosed;
 }
 
+double LidarOdometry::pitch_rise(const Eigen::Vector3d& world_step) const {
+  const double run = world_step.head<2>().norm();
+  if (run < 1e-9) return 0;
+  const Eigen::Vector3d up =
+      pose_.linear() * mount_rotation_.transpose() * Eigen::Vector3d::UnitZ();
+  return ground_slope_along(up, world_step.head<2>() / run) * run;
+}
+
 Eigen::Isometry3d LidarOdometry::predicted_motion(double dt) const {
   // Constant velocity: the last inter-scan motion, rescaled to this gap.
   Eigen::Isometry3d motion = last_motion_dt_ > 0 ? scale_motion(last_motion_, dt / last_motion_dt_)
@@ -113,7 +121,8 @@ Eigen::Isometry3d LidarOdometry::predicted_motion(double dt) const {
   // z where the scan may not say it: held while level, see vertical_motion.hpp.
   const VerticalMotionState vertical{.unconstrained = vertical_unconstrained_,
                                      .tilt_deg = robot_tilt_deg(pose_.linear(), mount_rotation_),
-                                     .mean_speed = mean_vertical_speed_};
+                                     .mean_speed = mean_vertical_speed_,
+                                     .pitch_rise = climb_gain_.value() * pitch_rise(world_step)};
   world_step.z() = predicted_vertical_step(world_step, dt, vertical, config_.vertical);
   motion.translation() = pose_.linear().transpose() * world_step;
   return motion;
@@ -370,6 +379,11 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     Eigen::Vector3d velocity = pose_.linear() * measured.translation() / dt;
     const double share = std::min(1.0, dt / config_.vertical.mean_speed_time_constant);
     mean_vertical_speed_ += share * (velocity.z() - mean_vertical_speed_);
+    // Where the scan measured z on a pitched step, learn how the pitch climbs.
+    const Eigen::Vector3d world_step = pose_.linear() * measured.translation();
+    if (!vertical_unconstrained_ && !step.enclosed &&
+        robot_tilt_deg(pose_.linear(), mount_rotation_) > config_.vertical.level_max_tilt_deg)
+      climb_gain_.add(pitch_rise(world_step), world_step.z());
     // Only as much of it as the scan observed (a held or unregistered pose
     // is taken as it is).
     const Eigen::Matrix3d& information = step.translation_information;

@@ -11,8 +11,22 @@ double predicted_vertical_step(const Eigen::Vector3d& world_step, double dt,
   double z = world_step.z();
   if (config.hold_when_level && state.tilt_deg <= config.level_max_tilt_deg)
     z = 0;
-  else if (state.unconstrained)
+  else if (config.use_pitch_rise) {
+    // The pitch says which way; the mean rate, where z is free and it
+    // agrees, how fast (it lags less at the top of a climb, where the pitch
+    // eases first). Where the scan measures z the velocity stands unless it
+    // goes against the pitch (a registration slip carried on: campus tour
+    // 10 predicted a descent nose up, 0.37 m in a second).
+    if (state.unconstrained) {
+      z = state.mean_speed * dt;
+      if (!(z * state.pitch_rise > 0 && std::abs(z) > std::abs(state.pitch_rise)))
+        z = state.pitch_rise;
+    } else if (z * state.pitch_rise < 0) {
+      z = state.pitch_rise;
+    }
+  } else if (state.unconstrained) {
     z = state.mean_speed * dt;
+  }
   const double max_rise = config.max_speed * dt;
   z = std::clamp(z, -max_rise, max_rise);
   if (config.max_climb_slope > 0) {
@@ -20,6 +34,11 @@ double predicted_vertical_step(const Eigen::Vector3d& world_step, double dt,
     z = std::clamp(z, -max_climb, max_climb);
   }
   return z;
+}
+
+double ground_slope_along(const Eigen::Vector3d& up, const Eigen::Vector2d& direction) {
+  if (!(up.z() > 1e-6)) return 0;
+  return -(up.x() * direction.x() + up.y() * direction.y()) / up.z();
 }
 
 double robot_tilt_deg(const Eigen::Matrix3d& sensor, const Eigen::Matrix3d& mount) {

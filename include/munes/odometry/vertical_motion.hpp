@@ -29,6 +29,10 @@ struct VerticalMotionConfig {
   /// of about this last time [s], a step's period on stairs: the last
   /// scan's rate swings with each step (0.012 to 0.033 m a scan).
   double mean_speed_time_constant = 1.0;
+  /// Pitched with z free, the rise the pitch suggests counts too (see
+  /// ClimbGain): at the top of a descent a robot leaves a landing (mean rate
+  /// 0) nose down with nothing level in view.
+  bool use_pitch_rise = true;
   /// Largest vertical speed predicted [m/s]: stairs at 0.35 m/s horizontally
   /// climb about 0.2 m/s; faster is a registration error (a step up).
   double max_speed = 0.3;
@@ -45,6 +49,30 @@ struct VerticalMotionState {
   bool unconstrained = false;  ///< the last scan left z free
   double tilt_deg = 0;         ///< of the robot's up axis from the vertical
   double mean_speed = 0;       ///< low-passed world vertical speed [m/s]
+  double pitch_rise = 0;       ///< rise of this step as the pitch suggests it [m]
+};
+
+/// Rise per metre over the ground in the horizontal direction `direction`
+/// (unit, world) of the plane normal to the robot's up axis `up` (world).
+double ground_slope_along(const Eigen::Vector3d& up, const Eigen::Vector2d& direction);
+
+/// How much a robot climbs per unit of the slope its pitch shows, learnt by
+/// least squares on the steps where the scan constrained z (a tracked robot
+/// pitches with the stairs: 1; a walking one pitches less: the simulator's
+/// body takes half the slope, 2). Starts at 1, worth `prior_weight`.
+class ClimbGain {
+ public:
+  explicit ClimbGain(double prior_weight = 1e-3) : prior_weight_(prior_weight) {}
+  /// One measured step: `pitch_rise` = slope x horizontal step, `rise` its z.
+  void add(double pitch_rise, double rise) {
+    sum_xy_ += pitch_rise * rise;
+    sum_xx_ += pitch_rise * pitch_rise;
+  }
+  double value() const { return (sum_xy_ + prior_weight_) / (sum_xx_ + prior_weight_); }
+
+ private:
+  double prior_weight_;
+  double sum_xy_ = 0, sum_xx_ = 0;
 };
 
 /// The world z of the predicted step, from the constant-velocity world step
