@@ -108,9 +108,8 @@ void LidarOdometry::update_enclosure(const Scan& scan, OdometryStep* step) {
 double LidarOdometry::pitch_rise(const Eigen::Vector3d& world_step) const {
   const double run = world_step.head<2>().norm();
   if (run < 1e-9) return 0;
-  const Eigen::Vector3d up =
-      pose_.linear() * mount_rotation_.transpose() * Eigen::Vector3d::UnitZ();
-  return ground_slope_along(up, world_step.head<2>() / run) * run;
+  return ground_slope_along(robot_up(pose_.linear(), mount_rotation_), world_step.head<2>() / run) *
+         run;
 }
 
 Eigen::Isometry3d LidarOdometry::predicted_motion(double dt) const {
@@ -376,11 +375,11 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     const Eigen::Isometry3d measured = pose_.inverse() * pose;
     summary_.path_length_m += measured.translation().norm();
     // The velocity model follows the measured one within the acceleration limit.
-    Eigen::Vector3d velocity = pose_.linear() * measured.translation() / dt;
+    const Eigen::Vector3d world_step = pose_.linear() * measured.translation();
+    Eigen::Vector3d velocity = world_step / dt;
     const double share = std::min(1.0, dt / config_.vertical.mean_speed_time_constant);
     mean_vertical_speed_ += share * (velocity.z() - mean_vertical_speed_);
     // Where the scan measured z on a pitched step, learn how the pitch climbs.
-    const Eigen::Vector3d world_step = pose_.linear() * measured.translation();
     if (!vertical_unconstrained_ && !step.enclosed &&
         robot_tilt_deg(pose_.linear(), mount_rotation_) > config_.vertical.level_max_tilt_deg)
       climb_gain_.add(pitch_rise(world_step), world_step.z());

@@ -9,23 +9,21 @@ double predicted_vertical_step(const Eigen::Vector3d& world_step, double dt,
                                const VerticalMotionState& state,
                                const VerticalMotionConfig& config) {
   double z = world_step.z();
-  if (config.hold_when_level && state.tilt_deg <= config.level_max_tilt_deg)
+  if (config.hold_when_level && state.tilt_deg <= config.level_max_tilt_deg) {
     z = 0;
-  else if (config.use_pitch_rise) {
-    // The pitch says which way; the mean rate, where z is free and it
-    // agrees, how fast (it lags less at the top of a climb, where the pitch
-    // eases first). Where the scan measures z the velocity stands unless it
-    // goes against the pitch (a registration slip carried on: campus tour
-    // 10 predicted a descent nose up, 0.37 m in a second).
-    if (state.unconstrained) {
-      z = state.mean_speed * dt;
-      if (!(z * state.pitch_rise > 0 && std::abs(z) > std::abs(state.pitch_rise)))
-        z = state.pitch_rise;
-    } else if (z * state.pitch_rise < 0) {
-      z = state.pitch_rise;
+  } else {
+    if (state.unconstrained) z = state.mean_speed * dt;
+    // The pitch says which way. With z free the mean rate says how fast
+    // where it agrees and is faster (it lags less at the top of a climb,
+    // where the pitch eases first); where the scan measures z the velocity
+    // stands unless it goes against the pitch (a registration slip carried
+    // on: campus tour 10 predicted a descent nose up, 0.37 m in a second).
+    if (config.use_pitch_rise) {
+      const bool against = z * state.pitch_rise < 0;
+      const bool agrees_faster =
+          z * state.pitch_rise > 0 && std::abs(z) > std::abs(state.pitch_rise);
+      if (state.unconstrained ? !agrees_faster : against) z = state.pitch_rise;
     }
-  } else if (state.unconstrained) {
-    z = state.mean_speed * dt;
   }
   const double max_rise = config.max_speed * dt;
   z = std::clamp(z, -max_rise, max_rise);
@@ -41,9 +39,12 @@ double ground_slope_along(const Eigen::Vector3d& up, const Eigen::Vector2d& dire
   return -(up.x() * direction.x() + up.y() * direction.y()) / up.z();
 }
 
+Eigen::Vector3d robot_up(const Eigen::Matrix3d& sensor, const Eigen::Matrix3d& mount) {
+  return (sensor * mount.transpose()).col(2);
+}
+
 double robot_tilt_deg(const Eigen::Matrix3d& sensor, const Eigen::Matrix3d& mount) {
-  const double up_z = (sensor * mount.transpose()).col(2).z();
-  return std::acos(std::clamp(up_z, -1.0, 1.0)) * 180.0 / M_PI;
+  return std::acos(std::clamp(robot_up(sensor, mount).z(), -1.0, 1.0)) * 180.0 / M_PI;
 }
 
 }  // namespace munes::odometry

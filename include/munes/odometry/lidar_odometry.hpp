@@ -55,8 +55,8 @@ struct OdometryConfig {
   /// caps the search too). 0.25 m lost track on stairs.
   double max_correspondence_distance = 1.0;
   bool deskew = true;
-  /// Vertical motion of the prediction: held where z is free and the robot
-  /// level, limited in speed and slope.
+  /// Vertical motion of the prediction: held while the robot is level,
+  /// directed by its pitch, limited in speed and slope (vertical_motion.hpp).
   VerticalMotionConfig vertical;
   /// Largest change of the predicted velocity a second [m/s^2]. Walking
   /// robots accelerate at ~1 m/s^2; a registration that jumps (campus: 0.27 m

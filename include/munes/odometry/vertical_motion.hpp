@@ -29,9 +29,11 @@ struct VerticalMotionConfig {
   /// of about this last time [s], a step's period on stairs: the last
   /// scan's rate swings with each step (0.012 to 0.033 m a scan).
   double mean_speed_time_constant = 1.0;
-  /// Pitched with z free, the rise the pitch suggests counts too (see
-  /// ClimbGain): at the top of a descent a robot leaves a landing (mean rate
-  /// 0) nose down with nothing level in view.
+  /// Pitched, the rise the pitch suggests (see ClimbGain) sets the
+  /// direction: with z free it replaces the mean rate unless that agrees and
+  /// is faster (at the top of a descent a robot leaves a landing, mean rate
+  /// 0, nose down with nothing level in view); with z measured it replaces a
+  /// velocity that goes against it.
   bool use_pitch_rise = true;
   /// Largest vertical speed predicted [m/s]: stairs at 0.35 m/s horizontally
   /// climb about 0.2 m/s; faster is a registration error (a step up).
@@ -76,11 +78,15 @@ class ClimbGain {
 };
 
 /// The world z of the predicted step, from the constant-velocity world step
-/// `world_step` over `dt` seconds, held, carried at the mean speed and
-/// limited as the config says.
+/// `world_step` over `dt` seconds: held while level, directed by the pitch,
+/// carried at the mean speed where z is free, limited as the config says.
 double predicted_vertical_step(const Eigen::Vector3d& world_step, double dt,
                                const VerticalMotionState& state,
                                const VerticalMotionConfig& config);
+
+/// The robot's up axis in the world, for a sensor at attitude `sensor`
+/// mounted at `mount` (the sensor's attitude with the robot level).
+Eigen::Vector3d robot_up(const Eigen::Matrix3d& sensor, const Eigen::Matrix3d& mount);
 
 /// Angle of the robot's up axis from the world vertical [deg], for a sensor
 /// at attitude `sensor` mounted at `mount` (the sensor's attitude with the
