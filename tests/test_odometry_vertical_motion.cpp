@@ -72,17 +72,31 @@ TEST(VerticalMotion, ThePitchSaysWhichWay) {
   EXPECT_DOUBLE_EQ(predicted_vertical_step({0.035, 0, 0.02}, kDt, measured, kConfig), -0.006);
 }
 
-TEST(VerticalMotion, GroundSlopeAndClimbGain) {
+TEST(VerticalMotion, GroundSlopeAndClimbSlope) {
   const double a = 10 * M_PI / 180;
   const Eigen::Vector3d up(-std::sin(a), 0, std::cos(a));  // nose up, facing +x
   EXPECT_NEAR(ground_slope_along(up, {1, 0}), std::tan(a), 1e-15);
   EXPECT_NEAR(ground_slope_along(up, {-1, 0}), -std::tan(a), 1e-15);
   EXPECT_NEAR(ground_slope_along(up, {0, 1}), 0.0, 1e-15);
-  ClimbGain gain(1e-3);
-  EXPECT_DOUBLE_EQ(gain.value(), 1.0);
-  // A body that pitches with half the slope climbs twice what its pitch shows.
-  for (int i = 0; i < 100; ++i) gain.add(0.01, 0.02);
-  EXPECT_NEAR(gain.value(), (100 * 0.0002 + 1e-3) / (100 * 0.0001 + 1e-3), 1e-12);
+  ClimbSlope slope(0.6, 1e-3);
+  EXPECT_DOUBLE_EQ(slope.value(), 0.6);
+  // Steps of 3.5 cm over the ground climbing 2.4 cm each: the stairs' 0.686.
+  for (int i = 0; i < 100; ++i) slope.add(0.035, 0.024);
+  EXPECT_NEAR(slope.value(), (100 * 0.035 * 0.024 + 0.6e-3) / (100 * 0.035 * 0.035 + 1e-3), 1e-12);
+  // Descending steps learn the same slope.
+  ClimbSlope down(0.6, 1e-3);
+  for (int i = 0; i < 100; ++i) down.add(-0.035, -0.024);
+  EXPECT_DOUBLE_EQ(down.value(), slope.value());
+}
+
+TEST(VerticalMotion, ThePitchSaysTheStepIsOnAFlightFromAFewDegrees) {
+  // 3 deg along the step or more: the whole run, signed as the slope.
+  EXPECT_DOUBLE_EQ(pitched_run(std::tan(17 * M_PI / 180), 0.035, 3.0), 0.035);
+  EXPECT_DOUBLE_EQ(pitched_run(-std::tan(3 * M_PI / 180), 0.035, 3.0), -0.035);
+  // Below, in proportion to the slope: leaving a landing nose down at 1.5 deg.
+  EXPECT_NEAR(pitched_run(-std::tan(1.5 * M_PI / 180), 0.02, 3.0),
+              -0.02 * std::tan(1.5 * M_PI / 180) / std::tan(3 * M_PI / 180), 1e-15);
+  EXPECT_DOUBLE_EQ(pitched_run(0.0, 0.02, 3.0), 0.0);
 }
 
 TEST(VerticalMotion, TiltIsTheRobotsNotTheMounts) {

@@ -105,11 +105,12 @@ void LidarOdometry::update_enclosure(const Scan& scan, OdometryStep* step) {
   if (enclosed_) ++summary_.enclosed;
 }
 
-double LidarOdometry::pitch_rise(const Eigen::Vector3d& world_step) const {
+double LidarOdometry::pitched_run(const Eigen::Vector3d& world_step) const {
   const double run = world_step.head<2>().norm();
   if (run < 1e-9) return 0;
-  return ground_slope_along(robot_up(pose_.linear(), mount_rotation_), world_step.head<2>() / run) *
-         run;
+  const Eigen::Vector3d up = robot_up(pose_.linear(), mount_rotation_);
+  return odometry::pitched_run(ground_slope_along(up, world_step.head<2>() / run), run,
+                               config_.vertical.full_climb_pitch_deg);
 }
 
 Eigen::Isometry3d LidarOdometry::predicted_motion(double dt) const {
@@ -121,7 +122,7 @@ Eigen::Isometry3d LidarOdometry::predicted_motion(double dt) const {
   const VerticalMotionState vertical{.unconstrained = vertical_unconstrained_,
                                      .tilt_deg = robot_tilt_deg(pose_.linear(), mount_rotation_),
                                      .mean_speed = mean_vertical_speed_,
-                                     .pitch_rise = climb_gain_.value() * pitch_rise(world_step)};
+                                     .pitch_rise = climb_slope_.value() * pitched_run(world_step)};
   world_step.z() = predicted_vertical_step(world_step, dt, vertical, config_.vertical);
   motion.translation() = pose_.linear().transpose() * world_step;
   return motion;
@@ -379,10 +380,10 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     Eigen::Vector3d velocity = world_step / dt;
     const double share = std::min(1.0, dt / config_.vertical.mean_speed_time_constant);
     mean_vertical_speed_ += share * (velocity.z() - mean_vertical_speed_);
-    // Where the scan measured z on a pitched step, learn how the pitch climbs.
+    // Where the scan measured z on a pitched step, learn the stairs' slope.
     if (!vertical_unconstrained_ && !step.enclosed &&
         robot_tilt_deg(pose_.linear(), mount_rotation_) > config_.vertical.level_max_tilt_deg)
-      climb_gain_.add(pitch_rise(world_step), world_step.z());
+      climb_slope_.add(pitched_run(world_step), world_step.z());
     // Only as much of it as the scan observed (a held or unregistered pose
     // is taken as it is).
     const Eigen::Matrix3d& information = step.translation_information;

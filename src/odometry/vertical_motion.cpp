@@ -34,6 +34,12 @@ double predicted_vertical_step(const Eigen::Vector3d& world_step, double dt,
   return z;
 }
 
+double pitched_run(double slope, double run, double full_climb_pitch_deg) {
+  const double full = std::tan(full_climb_pitch_deg * M_PI / 180.0);
+  const double share = full > 0 ? std::min(1.0, std::abs(slope) / full) : 1.0;
+  return std::copysign(share * run, slope);
+}
+
 double ground_slope_along(const Eigen::Vector3d& up, const Eigen::Vector2d& direction) {
   if (!(up.z() > 1e-6)) return 0;
   return -(up.x() * direction.x() + up.y() * direction.y()) / up.z();

@@ -213,8 +213,9 @@ class LidarOdometry {
                        double dt, double reference_time, bool deskew_points,
                        StageTimes* times) const;
   void warn_once(const std::string& kind, const std::string& message);
-  /// Rise of a world step over the ground as the robot's pitch has it.
-  double pitch_rise(const Eigen::Vector3d& world_step) const;
+  /// A world step's run over the ground as the robot's pitch says it climbs
+  /// (see `odometry::pitched_run`).
+  double pitched_run(const Eigen::Vector3d& world_step) const;
   Eigen::Isometry3d predicted_motion(double dt) const;
   /// Judges whether the scan is inside a closed car; restarts the map on
   /// leaving one after a ride-long stay.
@@ -236,7 +237,7 @@ class LidarOdometry {
   double last_stamp_ = 0;
   bool vertical_unconstrained_ = false;
   double mean_vertical_speed_ = 0;  ///< world z, low-passed over steps [m/s]
-  ClimbGain climb_gain_;
+  ClimbSlope climb_slope_;
   /// Sensor attitude of the first scan, levelled on its floor: the robot's
   /// level, so that a mount tilt does not count as the robot's pitch.
   Eigen::Matrix3d mount_rotation_ = Eigen::Matrix3d::Identity();

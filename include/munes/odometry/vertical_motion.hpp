@@ -29,11 +29,11 @@ struct VerticalMotionConfig {
   /// of about this last time [s], a step's period on stairs: the last
   /// scan's rate swings with each step (0.012 to 0.033 m a scan).
   double mean_speed_time_constant = 1.0;
-  /// Pitched, the rise the pitch suggests (see ClimbGain) sets the
-  /// direction: with z free it replaces the mean rate unless that agrees and
-  /// is faster (at the top of a descent a robot leaves a landing, mean rate
-  /// 0, nose down with nothing level in view); with z measured it replaces a
-  /// velocity that goes against it.
+  /// Pitched, the rise the pitch suggests (see `pitched_run`, ClimbSlope)
+  /// sets the direction: with z free it replaces the mean rate unless that
+  /// agrees and is faster (at the top of a descent a robot leaves a landing,
+  /// mean rate 0, nose down with nothing level in view); with z measured it
+  /// replaces a velocity that goes against it.
   bool use_pitch_rise = true;
   /// Largest vertical speed predicted [m/s]: stairs at 0.35 m/s horizontally
   /// climb about 0.2 m/s; faster is a registration error (a step up).
@@ -44,6 +44,14 @@ struct VerticalMotionConfig {
   /// velocity the registration drifted into carried on (building1 stairs 1:
   /// 0.14 m). 0: no limit.
   double max_climb_slope = 1.2;
+  /// Pitched along the step by this much or more [deg], a step climbs the
+  /// stairs' slope in full; less, in proportion. The pitch tells that the
+  /// robot is on a flight, not how steep it is: a walking body pitches by
+  /// part of the slope (the simulator's by half), and at a flight's ends
+  /// it descends before it pitches. Leaving a walled landing with z free, a
+  /// rise taken as the pitch's own slope lagged the truth by 0.07-0.12 m in
+  /// the first second (campus tour 4, tower5 stairs 8).
+  double full_climb_pitch_deg = 3.0;
 };
 
 /// What the odometry knows of the robot's vertical motion before a scan.
@@ -58,22 +66,31 @@ struct VerticalMotionState {
 /// (unit, world) of the plane normal to the robot's up axis `up` (world).
 double ground_slope_along(const Eigen::Vector3d& up, const Eigen::Vector2d& direction);
 
-/// How much a robot climbs per unit of the slope its pitch shows, learnt by
-/// least squares on the steps where the scan constrained z (a tracked robot
-/// pitches with the stairs: 1; a walking one pitches less: the simulator's
-/// body takes half the slope, 2). Starts at 1, worth `prior_weight`.
-class ClimbGain {
+/// The run over the ground, signed and weighted as the pitch says the step
+/// climbs: `run` [m] with the sign of `slope` (rise per metre along the step
+/// of the plane the body lies on), in full from `full_climb_pitch_deg`,
+/// in proportion below.
+double pitched_run(double slope, double run, double full_climb_pitch_deg);
+
+/// The slope of the stairs the robot climbs, rise per metre over the ground,
+/// learnt by least squares on the pitched steps where the scan constrained
+/// z. Starts at `prior_slope` (building codes: 0.17 m rise over 0.28 m
+/// going), worth `prior_weight` [m^2] of pitched run squared.
+class ClimbSlope {
  public:
-  explicit ClimbGain(double prior_weight = 1e-3) : prior_weight_(prior_weight) {}
-  /// One measured step: `pitch_rise` = slope x horizontal step, `rise` its z.
-  void add(double pitch_rise, double rise) {
-    sum_xy_ += pitch_rise * rise;
-    sum_xx_ += pitch_rise * pitch_rise;
+  explicit ClimbSlope(double prior_slope = 0.6, double prior_weight = 1e-3)
+      : prior_slope_(prior_slope), prior_weight_(prior_weight) {}
+  /// One measured step: `pitched_run` (see above) and its rise [m].
+  void add(double pitched_run, double rise) {
+    sum_xy_ += pitched_run * rise;
+    sum_xx_ += pitched_run * pitched_run;
   }
-  double value() const { return (sum_xy_ + prior_weight_) / (sum_xx_ + prior_weight_); }
+  double value() const {
+    return (sum_xy_ + prior_weight_ * prior_slope_) / (sum_xx_ + prior_weight_);
+  }
 
  private:
-  double prior_weight_;
+  double prior_slope_, prior_weight_;
   double sum_xy_ = 0, sum_xx_ = 0;
 };
 
