@@ -5,6 +5,7 @@
 
 #include "munes/sim/building.hpp"
 #include "munes/sim/geometry.hpp"
+#include "munes/sim/raycast.hpp"
 
 namespace munes::test {
 
