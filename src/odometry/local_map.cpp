@@ -28,6 +28,41 @@ class VoxelGaps {
   double voxel_size_;
 };
 
+/// Voxel offsets along one axis, within [lo, hi], in the order of their
+/// gap from the point: 0 first, then whichever side is nearer next.
+class AxisWalk {
+ public:
+  AxisWalk(const VoxelGaps& gaps, int axis, int lo, int hi)
+      : gaps_(gaps), axis_(axis), lo_(lo), hi_(hi) {}
+  bool next() {
+    if (started_) {
+      const bool below = -below_ >= lo_, above = above_ <= hi_;
+      if (!below && !above) return false;
+      const double gap_below = below ? gaps_(axis_, -below_) : 0;
+      const double gap_above = above ? gaps_(axis_, above_) : 0;
+      if (below && (!above || gap_below <= gap_above)) {
+        offset_ = -below_++;
+        gap_ = gap_below;
+      } else {
+        offset_ = above_++;
+        gap_ = gap_above;
+      }
+    }
+    started_ = true;
+    return true;
+  }
+  int offset() const { return offset_; }
+  double gap() const { return gap_; }
+
+ private:
+  const VoxelGaps& gaps_;
+  int axis_, lo_, hi_;
+  bool started_ = false;
+  int below_ = 1, above_ = 1;  ///< next offsets on either side
+  int offset_ = 0;
+  double gap_ = 0;
+};
+
 }  // namespace
 
 LocalMap::LocalMap(const LocalMapConfig& config)
@@ -215,13 +250,15 @@ void LocalMap::drop_far_voxels(const Eigen::Vector3d& sensor_position) {
 
 bool LocalMap::match(const Eigen::Vector3d& query, double max_distance,
                      const Eigen::Vector3d& viewpoint, PlaneMatch* match) const {
-  // The nearest point with a plane facing the viewpoint: the query's own
-  // voxel first, then only the neighbours whose box is nearer than the best
-  // so far (most are not, and this search is most of the odometry's time).
+  // The nearest point with a plane facing the viewpoint. Voxels are visited
+  // nearest first along each axis (the query's own, then the near side,
+  // then the far one), so the best distance shrinks early and the search
+  // stops at the first voxel whose box is further: most queries look at
+  // a few voxels of the up to 27 (this search is most of the odometry's time).
   const double radius = std::min(max_distance, config_.max_match_distance);
   const VoxelCoord home = voxel_of(query, inverse_voxel_);
-  const VoxelCoord lo = voxel_of(query - Eigen::Vector3d::Constant(radius), inverse_voxel_);
-  const VoxelCoord hi = voxel_of(query + Eigen::Vector3d::Constant(radius), inverse_voxel_);
+  const VoxelCoord lo = voxel_of(query - Eigen::Vector3d::Constant(radius), inverse_voxel_) - home;
+  const VoxelCoord hi = voxel_of(query + Eigen::Vector3d::Constant(radius), inverse_voxel_) - home;
   const PlaneMatch* best = nullptr;
   double best2 = radius * radius;
   const Eigen::Vector3d view = viewpoint - query;
@@ -237,17 +274,15 @@ bool LocalMap::match(const Eigen::Vector3d& query, double max_distance,
     }
   };
   const VoxelGaps gap(query, home, inverse_voxel_, config_.voxel_size);
-  search(home);
-  for (int x = lo.x(); x <= hi.x(); ++x) {
-    const double gx = gap(0, x - home.x()), gx2 = gx * gx;
-    if (gx2 >= best2) continue;
-    for (int y = lo.y(); y <= hi.y(); ++y) {
-      const double gy = gap(1, y - home.y()), gxy2 = gx2 + gy * gy;
-      if (gxy2 >= best2) continue;
-      for (int z = lo.z(); z <= hi.z(); ++z) {
-        const double gz = gap(2, z - home.z());
-        if (gxy2 + gz * gz >= best2 || (x == home.x() && y == home.y() && z == home.z())) continue;
-        search({x, y, z});
+  for (AxisWalk x(gap, 0, lo.x(), hi.x()); x.next();) {
+    const double gx2 = x.gap() * x.gap();
+    if (gx2 >= best2) break;
+    for (AxisWalk y(gap, 1, lo.y(), hi.y()); y.next();) {
+      const double gxy2 = gx2 + y.gap() * y.gap();
+      if (gxy2 >= best2) break;
+      for (AxisWalk z(gap, 2, lo.z(), hi.z()); z.next();) {
+        if (gxy2 + z.gap() * z.gap() >= best2) break;
+        search(home + VoxelCoord(x.offset(), y.offset(), z.offset()));
       }
     }
   }
