@@ -91,3 +91,38 @@ TEST(Downsample, OnePointPerVoxel) {
   EXPECT_EQ(out[1], pts[2]);
   EXPECT_EQ(out[2], pts[3]);
 }
+
+TEST(Downsample, IndicesNameTheKeptPoints) {
+  const std::vector<Eigen::Vector3d> pts = {
+      {0.1, 0.1, 0.1}, {0.2, 0.2, 0.2}, {0.6, 0.1, 0.1}, {-0.1, 0.1, 0.1}, {0.6, 0.4, 0.4}};
+  EXPECT_EQ(voxel_downsample_indices(pts, 0.5), (std::vector<std::uint32_t>{0, 2, 3}));
+  EXPECT_TRUE(voxel_downsample_indices({}, 0.5).empty());
+}
+
+TEST(Deskew, APointAloneComesOutAsInTheWholeSweep) {
+  // The odometry deskews a scan's kept points again with a better motion;
+  // each must come out bit for bit as deskew() of the whole sweep would
+  // give it, although the subset's own last point time is earlier.
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  motion.translation() = Eigen::Vector3d(0.12, -0.03, 0.04);
+  motion.linear() =
+      Eigen::AngleAxisd(0.08, Eigen::Vector3d(0.1, 0.2, 1).normalized()).toRotationMatrix();
+  std::vector<PointXYZIRT> pts;
+  for (int i = 0; i <= 300; ++i) {
+    PointXYZIRT p;
+    p.x = 4 * std::cos(0.02 * i);
+    p.y = 4 * std::sin(0.02 * i);
+    p.z = 0.3f - 0.001f * i;
+    p.time = 0.1f * i / 300;
+    pts.push_back(p);
+  }
+  const double sweep = sweep_duration(pts);
+  const std::vector<Eigen::Vector3d> whole = deskew(pts, motion, 0.1, sweep / 2);
+  const Deskewer one(motion, 0.1, sweep / 2, sweep);
+  for (std::size_t i = 0; i < pts.size(); i += 7) EXPECT_EQ(one(pts[i]), whole[i]) << i;
+  // The latest point moves by the most: the motion was really applied.
+  EXPECT_GT((whole.back() - positions(pts).back()).norm(), 0.03);
+  // No motion period: the points as they are.
+  const Deskewer none(motion, 0.0, 0.0, sweep);
+  EXPECT_EQ(none(pts[5]), positions(pts)[5]);
+}

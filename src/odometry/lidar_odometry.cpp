@@ -64,22 +64,54 @@ LidarOdometry::PreparedScan LidarOdometry::prepare(const std::vector<PointXYZIRT
                                                    StageTimes* times) const {
   Clock::time_point t = Clock::now();
   PreparedScan out;
+  out.motion = motion;
+  out.deskewed = deskew_points;
   out.points = deskew_points ? deskew(cropped, motion, dt, reference_time) : positions(cropped);
   times->deskew += ms_since(t);
   const double voxel = config_.map.voxel_size;
   const double frame_voxel = voxel * config_.map_voxel_factor;
-  out.frame = voxel_downsample(out.points, frame_voxel);
+  const auto pick = [](const std::vector<Eigen::Vector3d>& from,
+                       const std::vector<std::uint32_t>& index, std::vector<Eigen::Vector3d>* to) {
+    to->clear();
+    to->reserve(index.size());
+    for (const std::uint32_t i : index) to->push_back(from[i]);
+  };
+  out.frame_index = voxel_downsample_indices(out.points, frame_voxel);
+  pick(out.points, out.frame_index, &out.frame);
   double source_voxel = voxel * config_.registration_voxel_factor;
-  out.source = voxel_downsample(out.frame, source_voxel);
+  out.source_index = voxel_downsample_indices(out.frame, source_voxel);
+  for (std::uint32_t& i : out.source_index) i = out.frame_index[i];
   const double step = config_.registration_grid_step;
-  while (step > 0 && step < 1 && out.source.size() < config_.min_registration_points &&
+  while (step > 0 && step < 1 && out.source_index.size() < config_.min_registration_points &&
          source_voxel > frame_voxel / 4) {
     source_voxel *= step;
     // At the map grid the answer is the frame itself (same points, same order).
-    out.source =
-        source_voxel == frame_voxel ? out.frame : voxel_downsample(out.points, source_voxel);
+    out.source_index = source_voxel == frame_voxel
+                           ? out.frame_index
+                           : voxel_downsample_indices(out.points, source_voxel);
   }
+  pick(out.points, out.source_index, &out.source);
   times->downsample += ms_since(t);
+  return out;
+}
+
+LidarOdometry::PreparedScan LidarOdometry::redeskew(const PreparedScan& prepared,
+                                                    const std::vector<PointXYZIRT>& cropped,
+                                                    const Eigen::Isometry3d& motion, double dt,
+                                                    double reference_time,
+                                                    StageTimes* times) const {
+  Clock::time_point t = Clock::now();
+  PreparedScan out;
+  out.motion = motion;
+  out.deskewed = true;
+  out.frame_index = prepared.frame_index;
+  out.source_index = prepared.source_index;
+  const Deskewer deskewer(motion, dt, reference_time, sweep_duration(cropped));
+  out.frame.reserve(out.frame_index.size());
+  for (const std::uint32_t i : out.frame_index) out.frame.push_back(deskewer(cropped[i]));
+  out.source.reserve(out.source_index.size());
+  for (const std::uint32_t i : out.source_index) out.source.push_back(deskewer(cropped[i]));
+  times->deskew += ms_since(t);
   return out;
 }
 
@@ -285,8 +317,9 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       stop_motion.linear().setIdentity();
       const RegistrationResult probe = register_from(prepared.source, pose_ * stop_motion, quick);
       if (!probe.failed && probe.inliers > reg.inliers) {
-        PreparedScan stopped =
-            prepare(cropped.points, stop_motion, dt, reference_time, deskew_points, &step.times);
+        PreparedScan stopped = deskew_points ? redeskew(prepared, cropped.points, stop_motion, dt,
+                                                        reference_time, &step.times)
+                                             : prepared;
         const RegistrationResult alternative =
             register_from(stopped.source, probe.pose, config_.registration);
         if (!alternative.failed && alternative.inliers > reg.inliers) {
@@ -332,7 +365,8 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       const Eigen::Isometry3d change = deskew_motion.inverse() * estimated_motion;
       if (Eigen::AngleAxisd(change.linear()).angle() > config_.redeskew_rotation ||
           change.translation().norm() > config_.redeskew_translation) {
-        prepared = prepare(cropped.points, estimated_motion, dt, reference_time, true, &step.times);
+        prepared =
+            redeskew(prepared, cropped.points, estimated_motion, dt, reference_time, &step.times);
         set_level(prepared);
         const RegistrationResult refined =
             register_from(prepared.source, reg.pose, config_.registration);
@@ -422,7 +456,12 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       k.index = trajectory_.size() - 1;
       k.pose = pose;
       k.stamp = scan.stamp + reference_time;
-      k.scan = deskewed_scan(scan, cropped.points, prepared.points);
+      // A redeskewed scan moved its grids' points alone: all of them now.
+      const std::vector<Eigen::Vector3d> points =
+          prepared.points.empty() && prepared.deskewed
+              ? deskew(cropped.points, prepared.motion, dt, reference_time)
+              : prepared.points;
+      k.scan = deskewed_scan(scan, cropped.points, points);
       k.scan.stamp = k.stamp;
       k.quality = step.quality;
       keyframes_.push_back(std::move(k));

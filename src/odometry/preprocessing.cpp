@@ -49,40 +49,49 @@ double sweep_duration(const std::vector<PointXYZIRT>& points) {
   return max_time;
 }
 
-std::vector<Eigen::Vector3d> deskew(const std::vector<PointXYZIRT>& points,
-                                    const Eigen::Isometry3d& motion, double period,
-                                    double reference_time, int bins) {
-  if (points.empty() || !(period > 0)) return positions(points);
-  const double max_time = sweep_duration(points);
-  if (!(max_time > 0)) return positions(points);
+Deskewer::Deskewer(const Eigen::Isometry3d& motion, double period, double reference_time,
+                   double sweep, int bins)
+    : bins_(bins) {
+  if (!(period > 0) || !(sweep > 0)) return;
   // Pose at t relative to the pose at the reference time, both on the same
   // constant-velocity path from the scan start.
   const Eigen::Isometry3d from_reference = scale_motion(motion, reference_time / period).inverse();
-  std::vector<Eigen::Isometry3d> table(bins + 1);
+  table_.resize(bins + 1);
   for (int i = 0; i <= bins; ++i)
-    table[i] = from_reference * scale_motion(motion, max_time * i / bins / period);
+    table_[i] = from_reference * scale_motion(motion, sweep * i / bins / period);
+  to_bin_ = bins / sweep;
+}
+
+std::vector<Eigen::Vector3d> deskew(const std::vector<PointXYZIRT>& points,
+                                    const Eigen::Isometry3d& motion, double period,
+                                    double reference_time, int bins) {
+  const Deskewer deskewer(motion, period, reference_time, sweep_duration(points), bins);
   std::vector<Eigen::Vector3d> out;
   out.reserve(points.size());
-  const double to_bin = bins / double(max_time);
-  for (const PointXYZIRT& p : points) {
-    const int bin = std::clamp(static_cast<int>(std::lround(p.time * to_bin)), 0, bins);
-    out.push_back(table[bin] * Eigen::Vector3d(p.x, p.y, p.z));
+  for (const PointXYZIRT& p : points) out.push_back(deskewer(p));
+  return out;
+}
+
+std::vector<std::uint32_t> voxel_downsample_indices(const std::vector<Eigen::Vector3d>& points,
+                                                    double voxel_size) {
+  VoxelIndex seen;
+  seen.reserve(points.size() / 2);
+  std::vector<std::uint32_t> out;
+  out.reserve(points.size() / 2);
+  const double inv = 1.0 / voxel_size;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    bool inserted = false;
+    seen.insert(pack_voxel(voxel_of(points[i], inv)), 0, &inserted);
+    if (inserted) out.push_back(static_cast<std::uint32_t>(i));
   }
   return out;
 }
 
 std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>& points,
                                               double voxel_size) {
-  VoxelIndex seen;
-  seen.reserve(points.size() / 2);
   std::vector<Eigen::Vector3d> out;
-  out.reserve(points.size() / 2);
-  const double inv = 1.0 / voxel_size;
-  for (const Eigen::Vector3d& p : points) {
-    bool inserted = false;
-    seen.insert(pack_voxel(voxel_of(p, inv)), 0, &inserted);
-    if (inserted) out.push_back(p);
-  }
+  for (const std::uint32_t i : voxel_downsample_indices(points, voxel_size))
+    out.push_back(points[i]);
   return out;
 }
 

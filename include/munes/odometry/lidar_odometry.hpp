@@ -205,13 +205,23 @@ class LidarOdometry {
   const OdometryConfig& config() const { return config_; }
 
  private:
-  /// A scan deskewed with `motion` and its two voxel grids.
+  /// A scan deskewed with `motion` and its two voxel grids: `frame` goes
+  /// into the map, `source` is registered. `points`, the whole scan, only
+  /// from prepare(): redeskew() moves the grids' points alone.
   struct PreparedScan {
     std::vector<Eigen::Vector3d> points, frame, source;
+    std::vector<std::uint32_t> frame_index, source_index;  ///< into the cropped points
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    bool deskewed = false;
   };
   PreparedScan prepare(const std::vector<PointXYZIRT>& cropped, const Eigen::Isometry3d& motion,
                        double dt, double reference_time, bool deskew_points,
                        StageTimes* times) const;
+  /// The same points of `prepared`, deskewed with another motion: the grids
+  /// are not chosen again (a tenth of the cost of prepare()).
+  PreparedScan redeskew(const PreparedScan& prepared, const std::vector<PointXYZIRT>& cropped,
+                        const Eigen::Isometry3d& motion, double dt, double reference_time,
+                        StageTimes* times) const;
   void warn_once(const std::string& kind, const std::string& message);
   /// A world step's run over the ground as the robot's pitch says it climbs
   /// (see `odometry::pitched_run`).

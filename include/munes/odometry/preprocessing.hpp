@@ -2,6 +2,9 @@
 // Scan preprocessing: drop invalid returns and crop by range, undo the motion
 // during the sweep (deskewing), thin out by voxels.
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "munes/core/types.hpp"
@@ -37,6 +40,26 @@ std::vector<Eigen::Vector3d> deskew(const std::vector<PointXYZIRT>& points,
                                     const Eigen::Isometry3d& motion, double period,
                                     double reference_time, int bins = 1024);
 
+/// deskew() one point at a time: the same table, so a point comes out the
+/// same as in the whole scan's deskew(). `sweep` is the whole scan's
+/// sweep_duration(), which a subset of its points would not give.
+class Deskewer {
+ public:
+  Deskewer(const Eigen::Isometry3d& motion, double period, double reference_time, double sweep,
+           int bins = 1024);
+  Eigen::Vector3d operator()(const PointXYZIRT& p) const {  // inline: once a point
+    const Eigen::Vector3d v(p.x, p.y, p.z);
+    if (table_.empty()) return v;
+    const int bin = std::clamp(static_cast<int>(std::lround(p.time * to_bin_)), 0, bins_);
+    return table_[bin] * v;
+  }
+
+ private:
+  std::vector<Eigen::Isometry3d> table_;  ///< empty: points are taken as they are
+  double to_bin_ = 0;
+  int bins_;
+};
+
 /// Latest point time of a scan [s]; 0 when empty.
 double sweep_duration(const std::vector<PointXYZIRT>& points);
 
@@ -50,5 +73,9 @@ Eigen::Isometry3d scale_motion(const Eigen::Isometry3d& motion, double s);
 /// measured ones, not averages that would smear corners).
 std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>& points,
                                               double voxel_size);
+
+/// voxel_downsample() as the indices of the points it keeps, in order.
+std::vector<std::uint32_t> voxel_downsample_indices(const std::vector<Eigen::Vector3d>& points,
+                                                    double voxel_size);
 
 }  // namespace munes::odometry
