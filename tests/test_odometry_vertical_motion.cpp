@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
+#include "munes/odometry/lidar_odometry.hpp"
 #include "munes/odometry/vertical_motion.hpp"
+#include "support/box_scene.hpp"
+#include "support/still_scan.hpp"
 
 using namespace munes::odometry;
 
@@ -107,4 +112,39 @@ TEST(VerticalMotion, TiltIsTheRobotsNotTheMounts) {
   // Yaw does not tilt.
   const Eigen::Matrix3d yaw = Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   EXPECT_NEAR(robot_tilt_deg(yaw * mount, mount), 0.0, 1e-6);
+}
+
+// A level robot standing in a 5.5 x 5.5 m room: its walls 2.75 m away, the floor
+// seen only towards the corners (beyond 2.8 m for a sensor 0.75 m up), the
+// ceiling not at all. z is weakly seen but not degenerate, like a walled
+// stair landing; range noise moves the registration's z a little each scan.
+TEST(VerticalMotion, ALevelRobotsZIsHeldWhereTheScanBarelySeesIt) {
+  const munes::sim::RayCaster caster = munes::test::box_scene(5.5, 5.5, 0.2);
+  const Eigen::Isometry3d at =
+      Eigen::Translation3d(2.75, 2.75, 0.75) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  const auto run = [&](double weak_information) {
+    OdometryConfig config;
+    config.vertical.weak_information = weak_information;
+    LidarOdometry odometry(config);
+    std::vector<OdometryStep> steps;
+    for (int i = 0; i < 12; ++i)
+      steps.push_back(
+          odometry.process(munes::test::still_scan(caster, at, 0.02, 0.4, 7 + i, 0.1 * i)));
+    return steps;
+  };
+  const std::vector<OdometryStep> held = run(VerticalMotionConfig{}.weak_information);
+  const std::vector<OdometryStep> free = run(0);
+  double max_free_dz = 0;
+  for (std::size_t i = 1; i < held.size(); ++i) {
+    ASSERT_TRUE(held[i].accepted);
+    // Weak but there: between the degenerate threshold and the trusted one.
+    const double z_information = held[i].translation_information(2, 2);
+    EXPECT_GT(z_information, RegistrationConfig{}.degeneracy_threshold);
+    EXPECT_LT(z_information, VerticalMotionConfig{}.weak_information);
+    EXPECT_NEAR(held[i].registered.translation().z(), held[0].registered.translation().z(), 1e-12);
+    max_free_dz = std::max(max_free_dz, std::abs(free[i].registered.translation().z() -
+                                                 free[0].registered.translation().z()));
+  }
+  // Without the hold the same scans move z (the noise is all it sees there).
+  EXPECT_GT(max_free_dz, 1e-4);
 }

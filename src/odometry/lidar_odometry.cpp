@@ -386,11 +386,19 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       pose = pose_;
     } else {
       pose = reg.pose;
+      // A level robot does not climb; where the scan hardly says it does,
+      // its z stays where the prediction held it (vertical_motion.hpp).
+      if (config_.vertical.hold_when_level &&
+          reg.translation_information(2, 2) < config_.vertical.weak_information &&
+          robot_tilt_deg(pose_.linear(), mount_rotation_) <= config_.vertical.level_max_tilt_deg)
+        pose.translation().z() = predicted.translation().z();
       threshold_.add_deviation(predicted.inverse() * pose, rms_range(prepared.source));
     }
     if (reg.degeneracy.degenerate()) ++summary_.degenerate;
     if (reg.degeneracy.vertical()) ++summary_.vertical_degenerate;
-    vertical_unconstrained_ = reg.degeneracy.vertical();
+    vertical_unconstrained_ =
+        reg.degeneracy.vertical() ||
+        (!reg.failed && reg.translation_information(2, 2) < config_.vertical.weak_information);
   }
   // Without the second deskew, counted in its own stages.
   step.times.registration =

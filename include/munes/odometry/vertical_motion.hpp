@@ -52,6 +52,14 @@ struct VerticalMotionConfig {
   /// rise taken as the pitch's own slope lagged the truth by 0.07-0.12 m in
   /// the first second (campus tour 4, tower5 stairs 8).
   double full_climb_pitch_deg = 3.0;
+  /// The scan's z information (the normalised eigenvalue the registration
+  /// reports; a floor in view gives 0.1-0.3) below this is too weak to
+  /// trust: a pitched robot's z is predicted as if free, and a level robot's
+  /// z is held at the prediction. On walled landings (0.006-0.03, not
+  /// degenerate) the registration climbed 1 cm a scan for a level robot
+  /// (campus stairs 3: 0.10 m; tower5 tour 8: 0.18 m), and leaving one the
+  /// prediction followed the last weak step instead of the pitch.
+  double weak_information = 0.03;
 };
 
 /// What the odometry knows of the robot's vertical motion before a scan.
