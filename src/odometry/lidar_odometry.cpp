@@ -145,14 +145,14 @@ double LidarOdometry::pitched_run(const Eigen::Vector3d& world_step) const {
                                config_.vertical.full_climb_pitch_deg);
 }
 
-Eigen::Isometry3d LidarOdometry::predicted_motion(double dt) const {
+Eigen::Isometry3d LidarOdometry::predicted_motion(double dt, double tilt_deg) const {
   // Constant velocity: the last inter-scan motion, rescaled to this gap.
   Eigen::Isometry3d motion = last_motion_dt_ > 0 ? scale_motion(last_motion_, dt / last_motion_dt_)
                                                  : Eigen::Isometry3d::Identity();
   Eigen::Vector3d world_step = pose_.linear() * motion.translation();
   // z where the scan may not say it: held while level, see vertical_motion.hpp.
   const VerticalMotionState vertical{.unconstrained = vertical_unconstrained_,
-                                     .tilt_deg = robot_tilt_deg(pose_.linear(), mount_rotation_),
+                                     .tilt_deg = tilt_deg,
                                      .mean_speed = mean_vertical_speed_,
                                      .pitch_rise = climb_slope_.value() * pitched_run(world_step)};
   world_step.z() = predicted_vertical_step(world_step, dt, vertical, config_.vertical);
@@ -197,7 +197,11 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
 
   const bool first = trajectory_.empty();
   const double dt = first ? 0.0 : scan.stamp - last_stamp_;
-  const Eigen::Isometry3d motion = first ? Eigen::Isometry3d::Identity() : predicted_motion(dt);
+  // The robot's tilt at the last pose (pose_ and the mount stay fixed until
+  // the end of this scan once the first has set them).
+  const double tilt_deg = first ? 0.0 : robot_tilt_deg(pose_.linear(), mount_rotation_);
+  const Eigen::Isometry3d motion =
+      first ? Eigen::Isometry3d::Identity() : predicted_motion(dt, tilt_deg);
   // The internal pose is the sensor's at the middle of the sweep (see
   // deskew() for why); the reported one is at the scan stamp.
   const bool deskew_points = config_.deskew && scan.has_time && !first;
@@ -378,6 +382,8 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     step.quality = quality_of(reg);
     step.translation_information = reg.translation_information;
     if (step.level_floor) ++summary_.level_floor;
+    const bool weak_z =
+        !reg.failed && reg.translation_information(2, 2) < config_.vertical.weak_information;
     if (reg.failed) {
       // Nothing to register to: stand still rather than extrapolate.
       ++summary_.failed;
@@ -388,17 +394,14 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       pose = reg.pose;
       // A level robot does not climb; where the scan hardly says it does,
       // its z stays where the prediction held it (vertical_motion.hpp).
-      if (config_.vertical.hold_when_level &&
-          reg.translation_information(2, 2) < config_.vertical.weak_information &&
-          robot_tilt_deg(pose_.linear(), mount_rotation_) <= config_.vertical.level_max_tilt_deg)
+      if (config_.vertical.hold_when_level && weak_z &&
+          tilt_deg <= config_.vertical.level_max_tilt_deg)
         pose.translation().z() = predicted.translation().z();
       threshold_.add_deviation(predicted.inverse() * pose, rms_range(prepared.source));
     }
     if (reg.degeneracy.degenerate()) ++summary_.degenerate;
     if (reg.degeneracy.vertical()) ++summary_.vertical_degenerate;
-    vertical_unconstrained_ =
-        reg.degeneracy.vertical() ||
-        (!reg.failed && reg.translation_information(2, 2) < config_.vertical.weak_information);
+    vertical_unconstrained_ = reg.degeneracy.vertical() || weak_z;
   }
   // Without the second deskew, counted in its own stages.
   step.times.registration =
@@ -424,7 +427,7 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     mean_vertical_speed_ += share * (velocity.z() - mean_vertical_speed_);
     // Where the scan measured z on a pitched step, learn the stairs' slope.
     if (!vertical_unconstrained_ && !step.enclosed &&
-        robot_tilt_deg(pose_.linear(), mount_rotation_) > config_.vertical.level_max_tilt_deg)
+        tilt_deg > config_.vertical.level_max_tilt_deg)
       climb_slope_.add(pitched_run(world_step), world_step.z());
     // Only as much of it as the scan observed (a held or unregistered pose
     // is taken as it is).

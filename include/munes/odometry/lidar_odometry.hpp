@@ -226,7 +226,8 @@ class LidarOdometry {
   /// A world step's run over the ground as the robot's pitch says it climbs
   /// (see `odometry::pitched_run`).
   double pitched_run(const Eigen::Vector3d& world_step) const;
-  Eigen::Isometry3d predicted_motion(double dt) const;
+  /// `tilt_deg`: the robot's tilt at the last pose (robot_tilt_deg).
+  Eigen::Isometry3d predicted_motion(double dt, double tilt_deg) const;
   /// Judges whether the scan is inside a closed car; restarts the map on
   /// leaving one after a ride-long stay.
   void update_enclosure(const Scan& scan, OdometryStep* step);
