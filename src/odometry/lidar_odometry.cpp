@@ -338,12 +338,20 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     // An in-place turn that starts: the prediction says no turn, the scan
     // turns 2-5 deg a scan, and the tight kernel settles 10 deg behind
     // (building1 same-floor seed 7; the share of matched points fell by a
-    // fifth). When the share falls so, also try the yaw a few degrees
-    // either way and keep whichever fits better.
+    // fifth). When the share falls so, or the registered yaw leaves the
+    // prediction (a turn under way that the kernel follows only in part:
+    // campus same-floor 9, the share fell by 0.84), also try the yaw a few
+    // degrees either way and keep whichever fits better.
     const auto inlier_share = [](const RegistrationResult& r) {
       return r.source_points ? double(r.inliers) / double(r.source_points) : 0.0;
     };
-    if (!reg.failed && inlier_share(reg) < config_.turn_probe_drop * last_inlier_share_) {
+    const auto yaw_off_prediction = [&](const RegistrationResult& r) {
+      const Eigen::Matrix3d change = r.pose.linear() * predicted.linear().transpose();
+      return std::abs(std::atan2(change(1, 0), change(0, 0)));
+    };
+    if (!reg.failed && (inlier_share(reg) < config_.turn_probe_drop * last_inlier_share_ ||
+                        (config_.turn_probe_deviation > 0 &&
+                         yaw_off_prediction(reg) > config_.turn_probe_deviation))) {
       const double step_yaw = config_.turn_probe_yaw * dt / 0.1;
       for (const double yaw : {-step_yaw, step_yaw}) {
         Eigen::Isometry3d start = reg.pose;

@@ -87,10 +87,17 @@ struct OdometryConfig {
   /// Above this predicted rotation a scan [rad] (about 20 deg/s at 10 Hz),
   /// the registration is also tried from the turn having stopped.
   double stop_hypothesis_rotation = 2.0 * 3.14159265358979 / 180;
-  /// When the share of matched points falls below this times the last
-  /// scan's, the yaw is also tried `turn_probe_yaw` either way (at 10 Hz).
+  /// A turn the prediction does not see coming (a walked corner: the yaw
+  /// rate steps from none to 50 deg/s) leaves the tight kernel a few degrees
+  /// behind, and the map built there holds the error. So the yaw is also
+  /// tried `turn_probe_yaw` either way (at 10 Hz) when the share of matched
+  /// points falls below `turn_probe_drop` times the last scan's, or when the
+  /// registered yaw is more than `turn_probe_deviation` [rad] off the
+  /// prediction (0 turns either test off). The share alone missed a turn
+  /// start on campus where it fell by 0.84 (5 deg lost, 2.3 % RPE).
   double turn_probe_drop = 0.8;
   double turn_probe_yaw = 4.0 * 3.14159265358979 / 180;
+  double turn_probe_deviation = 0.5 * 3.14159265358979 / 180;
   /// Weight of a prior holding the world altitude at the prediction, as a
   /// share of the correspondences' total weight. On stairs the treads
   /// repeat every 0.17 m vertically, so a scan fits the map one step up
