@@ -56,6 +56,7 @@ void run_odometry(benchmark::State& state, const std::vector<Scan>& scans, bool 
                                static_cast<std::size_t>(state.range(0)));
   odometry::StageTimes sum;
   std::size_t n = 0, points = 0, source = 0;
+  odometry::OdometrySummary summary;
   for (auto _ : state) {
     odometry::OdometryConfig config;
     config.keep_keyframes = false;
@@ -72,6 +73,7 @@ void run_odometry(benchmark::State& state, const std::vector<Scan>& scans, bool 
       source += step.registration_points;
       ++n;
     }
+    summary = odom.summary();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(n));
   state.counters["ms_per_scan"] = sum.total() / n;
@@ -82,6 +84,11 @@ void run_odometry(benchmark::State& state, const std::vector<Scan>& scans, bool 
   state.counters["map_update_ms"] = sum.map_update / n;
   state.counters["points"] = double(points) / n;
   state.counters["source_points"] = double(source) / n;
+  // Shares of scans registered more than once (the extra searches' cause).
+  const double accepted = std::max<std::size_t>(1, summary.accepted);
+  state.counters["redeskewed"] = summary.redeskewed / accepted;
+  state.counters["widened"] = summary.widened / accepted;
+  state.counters["yaw_probed"] = summary.turn_probe_tries / accepted;
 }
 
 void BM_OdometryPerScan(benchmark::State& state) { run_odometry(state, tour_scans()); }

@@ -352,6 +352,7 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     if (!reg.failed && (inlier_share(reg) < config_.turn_probe_drop * last_inlier_share_ ||
                         (config_.turn_probe_deviation > 0 &&
                          yaw_off_prediction(reg) > config_.turn_probe_deviation))) {
+      ++summary_.turn_probe_tries;
       const double step_yaw = config_.turn_probe_yaw * dt / 0.1;
       for (const double yaw : {-step_yaw, step_yaw}) {
         Eigen::Isometry3d start = reg.pose;

@@ -94,10 +94,13 @@ struct OdometryConfig {
   /// points falls below `turn_probe_drop` times the last scan's, or when the
   /// registered yaw is more than `turn_probe_deviation` [rad] off the
   /// prediction (0 turns either test off). The share alone missed a turn
-  /// start on campus where it fell by 0.84 (5 deg lost, 2.3 % RPE).
+  /// start on campus where it fell by 0.84 (5 deg lost, 2.3 % RPE). At
+  /// 0.5 deg the yaw test tried a probe on 9 % of the scans of a stairs run
+  /// (123 of 1,300), at 1 deg on 5 %, and campus same-floor 9 came out at
+  /// 0.479 and 0.296 %.
   double turn_probe_drop = 0.8;
   double turn_probe_yaw = 4.0 * 3.14159265358979 / 180;
-  double turn_probe_deviation = 0.5 * 3.14159265358979 / 180;
+  double turn_probe_deviation = 1.0 * 3.14159265358979 / 180;
   /// Weight of a prior holding the world altitude at the prediction, as a
   /// share of the correspondences' total weight. On stairs the treads
   /// repeat every 0.17 m vertically, so a scan fits the map one step up
@@ -181,14 +184,15 @@ struct OdometryStep {
 struct OdometrySummary {
   std::size_t scans = 0, accepted = 0, skipped = 0, keyframes = 0;
   std::size_t degenerate = 0, vertical_degenerate = 0, failed = 0;
-  std::size_t redeskewed = 0;      ///< scans deskewed a second time
-  std::size_t widened = 0;         ///< scans registered again with a wide kernel
-  std::size_t enclosed = 0;        ///< scans inside a closed car (pose held)
-  std::size_t level_floor = 0;     ///< scans whose roll and pitch a level floor held
-  std::size_t jumps_rejected = 0;  ///< registrations that jumped from the prediction
-  std::size_t turn_stops = 0;      ///< scans where the stopped-turn hypothesis won
-  std::size_t turn_probes = 0;     ///< scans where a yaw probe won
-  std::size_t map_restarts = 0;    ///< after leaving an enclosure
+  std::size_t redeskewed = 0;        ///< scans deskewed a second time
+  std::size_t widened = 0;           ///< scans registered again with a wide kernel
+  std::size_t enclosed = 0;          ///< scans inside a closed car (pose held)
+  std::size_t level_floor = 0;       ///< scans whose roll and pitch a level floor held
+  std::size_t jumps_rejected = 0;    ///< registrations that jumped from the prediction
+  std::size_t turn_stops = 0;        ///< scans where the stopped-turn hypothesis won
+  std::size_t turn_probes = 0;       ///< scans where a yaw probe won
+  std::size_t turn_probe_tries = 0;  ///< scans where yaw probes were tried
+  std::size_t map_restarts = 0;      ///< after leaving an enclosure
   std::size_t non_finite_points = 0;
   double path_length_m = 0;
   double total_ms = 0;
