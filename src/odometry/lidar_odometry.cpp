@@ -345,13 +345,13 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     const auto inlier_share = [](const RegistrationResult& r) {
       return r.source_points ? double(r.inliers) / double(r.source_points) : 0.0;
     };
-    const auto yaw_off_prediction = [&](const RegistrationResult& r) {
-      const Eigen::Matrix3d change = r.pose.linear() * predicted.linear().transpose();
-      return std::abs(std::atan2(change(1, 0), change(0, 0)));
-    };
-    if (!reg.failed && (inlier_share(reg) < config_.turn_probe_drop * last_inlier_share_ ||
-                        (config_.turn_probe_deviation > 0 &&
-                         yaw_off_prediction(reg) > config_.turn_probe_deviation))) {
+    const bool share_fell = inlier_share(reg) < config_.turn_probe_drop * last_inlier_share_;
+    // The registration's yaw from the prediction, about world z.
+    const Eigen::Matrix3d turned = reg.pose.linear() * predicted.linear().transpose();
+    const bool yaw_left =
+        config_.turn_probe_deviation > 0 &&
+        std::abs(std::atan2(turned(1, 0), turned(0, 0))) > config_.turn_probe_deviation;
+    if (!reg.failed && (share_fell || yaw_left)) {
       ++summary_.turn_probe_tries;
       const double step_yaw = config_.turn_probe_yaw * dt / 0.1;
       for (const double yaw : {-step_yaw, step_yaw}) {
