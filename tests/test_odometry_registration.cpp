@@ -70,3 +70,31 @@ INSTANTIATE_TEST_SUITE_P(Motions, RegistrationRecovers,
                                            KnownMotion{pose(0, 0, 0, 0, 3, -2), "pitch_roll"},
                                            KnownMotion{pose(-0.25, 0.1, -0.08, -6, 1.5, 1), "all"}),
                          [](const auto& i) { return std::string(i.param.name); });
+
+// A point that moved less than match_reuse_distance since its last plane
+// search keeps its plane: the same pose as searching every point every
+// round, from fewer look-ups.
+TEST(RegistrationMatchReuse, SamePoseFromFewerSearches) {
+  const sim::BuildingSpec spec = sim::building_preset("building1");
+  const sim::RayCaster caster(sim::build_geometry(spec).solids);
+  const Eigen::Isometry3d a = pose(19.0, 3.0, spec.floor_z(1) + 0.75, 20);
+  const Eigen::Isometry3d delta = pose(-0.25, 0.1, -0.08, -6, 1.5, 1);
+  LocalMap map(test::one_view_map_config());
+  map.update(frame_points(test::still_scan(caster, a, 0, 0.2, 7), 0.15), Eigen::Vector3d::Zero());
+  const std::vector<Eigen::Vector3d> source =
+      frame_points(test::still_scan(caster, a * delta, 0, 0.4, 7), 0.3);
+  RegistrationConfig every_round;
+  every_round.match_reuse_distance = 0;
+  const RegistrationResult full =
+      register_scan(source, map, Eigen::Isometry3d::Identity(), 1.0, 0.1, every_round);
+  const RegistrationResult reused =
+      register_scan(source, map, Eigen::Isometry3d::Identity(), 1.0, 0.1);
+  ASSERT_FALSE(full.failed);
+  ASSERT_FALSE(reused.failed);
+  EXPECT_EQ(full.plane_searches, static_cast<std::size_t>(full.iterations) * source.size());
+  EXPECT_LT(reused.plane_searches, full.plane_searches * 7 / 10)
+      << reused.plane_searches << " of " << full.plane_searches;
+  EXPECT_LT((reused.pose.translation() - full.pose.translation()).norm(), 0.001);
+  EXPECT_LT(rotation_error_deg(reused.pose, full.pose), 0.01);
+  EXPECT_LT((reused.pose.translation() - delta.translation()).norm(), 0.01);
+}

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Eigenvalues>
+#include <atomic>
 #include <cmath>
 
 #include "munes/odometry/voxel_index.hpp"
@@ -127,26 +128,57 @@ std::vector<UprightGroup> assign_upright_groups(std::vector<Correspondence>& mat
   return groups;
 }
 
-std::vector<Correspondence> find_correspondences(const std::vector<Eigen::Vector3d>& source,
-                                                 const LocalMap& map, const Eigen::Isometry3d& pose,
-                                                 double max_distance) {
+/// The map planes the source points were matched to, kept across the outer
+/// rounds of one registration with where each point was when it was
+/// searched for: a point that has moved less than `reuse_distance` since
+/// keeps its plane (its nearest map point can only have changed to one
+/// within twice that distance of it, nearly always on the same surface), and
+/// only the others are searched again.
+struct MatchCache {
+  std::vector<Eigen::Vector3d> searched_at;  ///< world position at the last search
+  std::vector<PlaneMatch> planes;
+  std::vector<char> found;
+  std::vector<char> matched;  ///< this round's, kept for its memory
+  bool valid = false;
+};
+
+/// Fills `out` with the matched points. `out` and the cache are kept across
+/// rounds: a fresh 300 kB buffer a round had its pages faulted in again.
+void find_correspondences(const std::vector<Eigen::Vector3d>& source, const LocalMap& map,
+                          const Eigen::Isometry3d& pose, double max_distance, double reuse_distance,
+                          MatchCache& cache, std::size_t* searches,
+                          std::vector<Correspondence>& out) {
   const Eigen::Vector3d sensor = pose.translation();
-  std::vector<char> matched(source.size(), 0);
-  std::vector<PlaneMatch> planes(source.size());
+  const double reuse2 = reuse_distance * reuse_distance;
+  if (!cache.valid) {
+    cache.searched_at.resize(source.size());
+    cache.planes.resize(source.size());
+    cache.found.resize(source.size());
+  }
+  std::vector<char>& matched = cache.matched;
+  matched.assign(source.size(), 0);
+  std::atomic<std::size_t> searched{0};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, source.size(), 256),
                     [&](const tbb::blocked_range<std::size_t>& range) {
+                      std::size_t n = 0;
                       for (std::size_t i = range.begin(); i != range.end(); ++i) {
                         const Eigen::Vector3d p = pose * source[i];
-                        if (!map.match(p, max_distance, sensor, &planes[i])) continue;
-                        matched[i] =
-                            std::abs(planes[i].normal.dot(p) - planes[i].offset) <= max_distance;
+                        if (!cache.valid || (p - cache.searched_at[i]).squaredNorm() > reuse2) {
+                          cache.searched_at[i] = p;
+                          cache.found[i] = map.match(p, max_distance, sensor, &cache.planes[i]);
+                          ++n;
+                        }
+                        const PlaneMatch& plane = cache.planes[i];
+                        matched[i] = cache.found[i] &&
+                                     std::abs(plane.normal.dot(p) - plane.offset) <= max_distance;
                       }
+                      searched += n;
                     });
-  std::vector<Correspondence> out;
-  out.reserve(source.size());
+  cache.valid = true;
+  *searches += searched;
+  out.clear();
   for (std::size_t i = 0; i < source.size(); ++i)
-    if (matched[i]) out.push_back({source[i], planes[i]});
-  return out;
+    if (matched[i]) out.push_back({source[i], cache.planes[i]});
 }
 
 /// The upright-surfaces term: each group's points q_i (q = p - sensor) about
@@ -282,9 +314,12 @@ RegistrationResult register_scan(const std::vector<Eigen::Vector3d>& source, con
   // cheaper than searching the map again every step.
   VoxelIndex group_ids;
   std::vector<UprightGroup> group_sums;
+  MatchCache match_cache;
+  std::vector<Correspondence> matches;
+  matches.reserve(source.size());
   for (int outer = 0; outer < config.max_iterations; ++outer) {
-    std::vector<Correspondence> matches =
-        find_correspondences(source, map, result.pose, max_correspondence_distance);
+    find_correspondences(source, map, result.pose, max_correspondence_distance,
+                         config.match_reuse_distance, match_cache, &result.plane_searches, matches);
     const std::vector<UprightGroup> groups =
         assign_upright_groups(matches, result.pose, priors.upright, group_ids);
     result.correspondences = matches.size();

@@ -22,6 +22,9 @@ struct RegistrationConfig {
   /// when such lines got planes of random tilt).
   double degeneracy_threshold = 0.002;
   std::size_t min_correspondences = 30;
+  /// A point moved less than this since its last plane search keeps its
+  /// plane in the next round [m] (0: search every point every round).
+  double match_reuse_distance = 0.01;
 };
 
 /// A soft pull of the sensor's world z towards `altitude`, weighted as a
@@ -87,7 +90,8 @@ struct RegistrationResult {
   bool converged = false;
   std::size_t correspondences = 0;  ///< source points matched to a plane
   std::size_t source_points = 0;
-  double rms_residual = 0;  ///< point-to-plane, weighted [m]
+  std::size_t plane_searches = 0;  ///< map look-ups, over all rounds
+  double rms_residual = 0;         ///< point-to-plane, weighted [m]
   /// Correspondences within twice the kernel scale (at the last step): how
   /// well two candidate poses fit, compared.
   std::size_t inliers = 0;
