@@ -139,7 +139,6 @@ struct MatchCache {
   std::vector<PlaneMatch> planes;
   std::vector<char> found;
   std::vector<char> matched;  ///< this round's, kept for its memory
-  bool valid = false;
 };
 
 /// Fills `out` with the matched points. `out` and the cache are kept across
@@ -150,7 +149,9 @@ void find_correspondences(const std::vector<Eigen::Vector3d>& source, const Loca
                           std::vector<Correspondence>& out) {
   const Eigen::Vector3d sensor = pose.translation();
   const double reuse2 = reuse_distance * reuse_distance;
-  if (!cache.valid) {
+  // Empty before a registration's first round: every point is searched.
+  const bool first_round = cache.searched_at.empty();
+  if (first_round) {
     cache.searched_at.resize(source.size());
     cache.planes.resize(source.size());
     cache.found.resize(source.size());
@@ -163,7 +164,7 @@ void find_correspondences(const std::vector<Eigen::Vector3d>& source, const Loca
                       std::size_t n = 0;
                       for (std::size_t i = range.begin(); i != range.end(); ++i) {
                         const Eigen::Vector3d p = pose * source[i];
-                        if (!cache.valid || (p - cache.searched_at[i]).squaredNorm() > reuse2) {
+                        if (first_round || (p - cache.searched_at[i]).squaredNorm() > reuse2) {
                           cache.searched_at[i] = p;
                           cache.found[i] = map.match(p, max_distance, sensor, &cache.planes[i]);
                           ++n;
@@ -174,7 +175,6 @@ void find_correspondences(const std::vector<Eigen::Vector3d>& source, const Loca
                       }
                       searched += n;
                     });
-  cache.valid = true;
   *searches += searched;
   out.clear();
   for (std::size_t i = 0; i < source.size(); ++i)
