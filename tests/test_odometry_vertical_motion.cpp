@@ -114,6 +114,32 @@ TEST(VerticalMotion, TiltIsTheRobotsNotTheMounts) {
   EXPECT_NEAR(robot_tilt_deg(yaw * mount, mount), 0.0, 1e-6);
 }
 
+// A sensor on a mast: pitching about its feet moves it, the feet stay.
+TEST(VerticalMotion, TheMastStepIsTheSensorsStepLessTheFeets) {
+  const double h = 0.75;
+  const Eigen::Matrix3d mount =
+      about_y(-4) * Eigen::AngleAxisd(0.03, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  struct Body {
+    Eigen::Vector3d feet;
+    Eigen::Matrix3d attitude;
+    Eigen::Vector3d sensor(double height) const {
+      return feet + attitude * Eigen::Vector3d(0, 0, height);
+    }
+  };
+  // Up a flight: the feet climb 6 cm over 0.1 m while the body pitches on.
+  const Body before{{1.0, 2.0, 0.0}, yaw * about_y(-10)},
+      after{{1.1, 2.02, 0.06}, yaw * about_y(-15)};
+  const Eigen::Vector3d step = after.sensor(h) - before.sensor(h);
+  const Eigen::Vector3d mast = mast_step(before.attitude * mount, after.attitude * mount, mount, h);
+  EXPECT_LT((step - mast - (after.feet - before.feet)).norm(), 1e-12);
+  // Pitching in place from level to 15 deg: the sensor drops 0.75 (1 - cos 15).
+  const Eigen::Vector3d in_place = mast_step(mount, about_y(-15) * mount, mount, h);
+  EXPECT_NEAR(in_place.z(), -h * (1 - std::cos(15 * M_PI / 180)), 1e-12);
+  EXPECT_NEAR(in_place.x(), -h * std::sin(15 * M_PI / 180), 1e-12);
+  EXPECT_EQ(mast_step(mount, about_y(-15) * mount, mount, 0.0).norm(), 0.0);
+}
+
 // A level robot standing in a 5.5 x 5.5 m room: its walls 2.75 m away, the floor
 // seen only towards the corners (beyond 2.8 m for a sensor 0.75 m up), the
 // ceiling not at all. z is weakly seen but not degenerate, like a walled

@@ -151,11 +151,15 @@ Eigen::Isometry3d LidarOdometry::predicted_motion(double dt, double tilt_deg) co
                                                  : Eigen::Isometry3d::Identity();
   Eigen::Vector3d world_step = pose_.linear() * motion.translation();
   // z where the scan may not say it: held while level, see vertical_motion.hpp.
+  // Those rules are the feet's; the sensor also moves on its mast as the
+  // predicted rotation tilts the body.
+  const Eigen::Vector3d mast = mast_step(pose_.linear(), pose_.linear() * motion.linear());
+  const Eigen::Vector3d feet_step = world_step - mast;
   const VerticalMotionState vertical{.unconstrained = vertical_unconstrained_,
                                      .tilt_deg = tilt_deg,
                                      .mean_speed = mean_vertical_speed_,
-                                     .pitch_rise = climb_slope_.value() * pitched_run(world_step)};
-  world_step.z() = predicted_vertical_step(world_step, dt, vertical, config_.vertical);
+                                     .pitch_rise = climb_slope_.value() * pitched_run(feet_step)};
+  world_step.z() = predicted_vertical_step(feet_step, dt, vertical, config_.vertical) + mast.z();
   motion.translation() = pose_.linear().transpose() * world_step;
   return motion;
 }
@@ -225,6 +229,9 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
                            .toRotationMatrix();
       mount_rotation_ = pose_.linear();
     }
+    pivot_height_ = config_.vertical.pivot_height >= 0 ? config_.vertical.pivot_height
+                    : ground                           ? ground->height
+                                                       : 0.0;
   }
   const Eigen::Isometry3d predicted = step.enclosed ? pose_ : pose_ * motion;
   Eigen::Isometry3d pose = predicted;
@@ -403,9 +410,27 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       pose = reg.pose;
       // A level robot does not climb; where the scan hardly says it does,
       // its z stays where the prediction held it (vertical_motion.hpp).
-      if (config_.vertical.hold_when_level && weak_z &&
-          tilt_deg <= config_.vertical.level_max_tilt_deg)
-        pose.translation().z() = predicted.translation().z();
+      const bool held = config_.vertical.hold_when_level && weak_z &&
+                        tilt_deg <= config_.vertical.level_max_tilt_deg;
+      if (held)
+        pose.translation().z() =
+            predicted.translation().z() + mast_step(predicted.linear(), pose.linear()).z();
+      // Tilting onto a flight after a held stretch: the feet went down (or
+      // up) the flight's first centimetres while still level.
+      const double tilt_now = robot_tilt_deg(pose.linear(), mount_rotation_);
+      if (level_held_ && !held && tilt_now > config_.vertical.level_max_tilt_deg &&
+          config_.vertical.flight_start_run > 0) {
+        const Eigen::Vector2d step = (pose.translation() - pose_.translation()).head<2>();
+        const double slope =
+            step.norm() > 1e-9
+                ? ground_slope_along(robot_up(pose.linear(), mount_rotation_), step.normalized())
+                : 0.0;
+        const double sign = slope >= 0 ? 1.0 : -1.0;
+        pose.translation().z() +=
+            sign * climb_slope_.value() *
+            std::min(run_since_lowest_tilt_, config_.vertical.flight_start_run);
+      }
+      level_held_ = held;
       threshold_.add_deviation(predicted.inverse() * pose, rms_range(prepared.source));
     }
     if (reg.degeneracy.degenerate()) ++summary_.degenerate;
@@ -432,12 +457,27 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     // The velocity model follows the measured one within the acceleration limit.
     const Eigen::Vector3d world_step = pose_.linear() * measured.translation();
     Eigen::Vector3d velocity = world_step / dt;
+    // The vertical model is the feet's (predicted_motion).
+    const Eigen::Vector3d feet_step = world_step - mast_step(pose_.linear(), pose.linear());
+    // The run since the tilt left its level baseline (its lowest while held,
+    // give or take its noise of about 0.1 deg).
+    constexpr double kTiltNoiseDeg = 0.2;
+    if (!level_held_) {
+      lowest_level_tilt_ = 1e9;
+      run_since_lowest_tilt_ = 0;
+    } else {
+      const double tilt_now = robot_tilt_deg(pose.linear(), mount_rotation_);
+      lowest_level_tilt_ = std::min(lowest_level_tilt_, tilt_now);
+      run_since_lowest_tilt_ = tilt_now <= lowest_level_tilt_ + kTiltNoiseDeg
+                                   ? 0.0
+                                   : run_since_lowest_tilt_ + feet_step.head<2>().norm();
+    }
     const double share = std::min(1.0, dt / config_.vertical.mean_speed_time_constant);
-    mean_vertical_speed_ += share * (velocity.z() - mean_vertical_speed_);
+    mean_vertical_speed_ += share * (feet_step.z() / dt - mean_vertical_speed_);
     // Where the scan measured z on a pitched step, learn the stairs' slope.
     if (!vertical_unconstrained_ && !step.enclosed &&
         tilt_deg > config_.vertical.level_max_tilt_deg)
-      climb_slope_.add(pitched_run(world_step), world_step.z());
+      climb_slope_.add(pitched_run(feet_step), feet_step.z());
     // Only as much of it as the scan observed (a held or unregistered pose
     // is taken as it is).
     const Eigen::Matrix3d& information = step.translation_information;

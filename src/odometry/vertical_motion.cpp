@@ -49,6 +49,11 @@ Eigen::Vector3d robot_up(const Eigen::Matrix3d& sensor, const Eigen::Matrix3d& m
   return (sensor * mount.transpose()).col(2);
 }
 
+Eigen::Vector3d mast_step(const Eigen::Matrix3d& before, const Eigen::Matrix3d& after,
+                          const Eigen::Matrix3d& mount, double pivot_height) {
+  return pivot_height * (robot_up(after, mount) - robot_up(before, mount));
+}
+
 double robot_tilt_deg(const Eigen::Matrix3d& sensor, const Eigen::Matrix3d& mount) {
   return std::acos(std::clamp(robot_up(sensor, mount).z(), -1.0, 1.0)) * 180.0 / M_PI;
 }

@@ -237,6 +237,11 @@ class LidarOdometry {
   /// A world step's run over the ground as the robot's pitch says it climbs
   /// (see `odometry::pitched_run`).
   double pitched_run(const Eigen::Vector3d& world_step) const;
+  /// odometry::mast_step from attitude `before` to `after` with this
+  /// robot's mount and pivot.
+  Eigen::Vector3d mast_step(const Eigen::Matrix3d& before, const Eigen::Matrix3d& after) const {
+    return odometry::mast_step(before, after, mount_rotation_, pivot_height_);
+  }
   /// `tilt_deg`: the robot's tilt at the last pose (robot_tilt_deg).
   Eigen::Isometry3d predicted_motion(double dt, double tilt_deg) const;
   /// Judges whether the scan is inside a closed car; restarts the map on
@@ -263,6 +268,13 @@ class LidarOdometry {
   /// Sensor attitude of the first scan, levelled on its floor: the robot's
   /// level, so that a mount tilt does not count as the robot's pitch.
   Eigen::Matrix3d mount_rotation_ = Eigen::Matrix3d::Identity();
+  double pivot_height_ = 0;  ///< VerticalMotionConfig::pivot_height, as measured [m]
+  /// Run over the ground since the tilt left its level baseline (its
+  /// lowest while z was held) and that baseline, for
+  /// VerticalMotionConfig::flight_start_run.
+  double run_since_lowest_tilt_ = 0;
+  double lowest_level_tilt_ = 1e9;
+  bool level_held_ = false;  ///< the last scan was level with z held
   bool enclosed_ = false;
   double last_inlier_share_ = 0;  ///< matched points / source points, last scan
   double enclosed_since_ = 0;

@@ -60,6 +60,30 @@ struct VerticalMotionConfig {
   /// (campus stairs 3: 0.10 m; tower5 tour 8: 0.18 m), and leaving one the
   /// prediction followed the last weak step instead of the pitch.
   double weak_information = 0.03;
+  /// Height of the sensor above the point the robot pitches about, its feet
+  /// on the ground [m]; negative: the sensor's height above the first
+  /// scan's floor. The rules above are the feet's: a level robot's feet do
+  /// not climb, but a sensor on a mast h above them drops h (1 - cos tilt)
+  /// as the body pitches onto a flight (2.7 cm at 0.75 m and 15 deg) and
+  /// rises as much coming off it; predicting the sensor as if it were the
+  /// feet misses that wherever z is free. (On its own it did not cut the
+  /// tours' bias, 3-8 cm a floor too high whether up or down: the rise it
+  /// adds as a descent's pitch eases had been offsetting part of the feet's
+  /// unseen descent there; with `flight_start_run` it did, session 14.)
+  /// 0: the sensor is the pivot.
+  double pivot_height = -1;
+  /// At a flight's ends the body's pitch lags its feet. The simulator's
+  /// body eases into its pitch over a flight's first 0.3 m while its feet
+  /// follow the flight from the edge: the feet are 3 cm down before the tilt
+  /// passes `level_max_tilt_deg`, where with z free (a walled landing) the
+  /// hold kept them (tower5 tour 8: +0.03 m in one scan, session 13). So
+  /// when the robot tilts past it after a stretch whose z was held, the run
+  /// since its tilt left its level (up to this much [m]; 0: off) is taken to
+  /// have been on the flight already, at the learnt slope. (Going on at the
+  /// slope for 0.1 m after the pitch eases below `full_climb_pitch_deg`,
+  /// the same lag at a flight's top, took tower5 tour 10's ascent from
+  /// +0.025 to -0.134 m: not done.)
+  double flight_start_run = 0.15;
 };
 
 /// What the odometry knows of the robot's vertical motion before a scan.
@@ -112,6 +136,13 @@ double predicted_vertical_step(const Eigen::Vector3d& world_step, double dt,
 /// The robot's up axis in the world, for a sensor at attitude `sensor`
 /// mounted at `mount` (the sensor's attitude with the robot level).
 Eigen::Vector3d robot_up(const Eigen::Matrix3d& sensor, const Eigen::Matrix3d& mount);
+
+/// How far the tilt alone moves a sensor `pivot_height` above the robot's
+/// pivot (VerticalMotionConfig::pivot_height) from attitude `before` to
+/// `after` (the sensor's, world; `mount` as in robot_up) [m, world]: the
+/// sensor's step less this is the feet's.
+Eigen::Vector3d mast_step(const Eigen::Matrix3d& before, const Eigen::Matrix3d& after,
+                          const Eigen::Matrix3d& mount, double pivot_height);
 
 /// Angle of the robot's up axis from the world vertical [deg], for a sensor
 /// at attitude `sensor` mounted at `mount` (the sensor's attitude with the
