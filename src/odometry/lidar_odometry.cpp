@@ -137,10 +137,11 @@ void LidarOdometry::update_enclosure(const Scan& scan, OdometryStep* step) {
   if (enclosed_) ++summary_.enclosed;
 }
 
-double LidarOdometry::pitched_run(const Eigen::Vector3d& world_step) const {
+double LidarOdometry::pitched_run(const Eigen::Vector3d& world_step,
+                                  const Eigen::Matrix3d& attitude) const {
   const double run = world_step.head<2>().norm();
   if (run < 1e-9) return 0;
-  const Eigen::Vector3d up = robot_up(pose_.linear(), mount_rotation_);
+  const Eigen::Vector3d up = robot_up(attitude, mount_rotation_);
   return odometry::pitched_run(ground_slope_along(up, world_step.head<2>() / run), run,
                                config_.vertical.full_climb_pitch_deg);
 }
@@ -420,12 +421,8 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
       const double tilt_now = robot_tilt_deg(pose.linear(), mount_rotation_);
       if (level_held_ && !held && tilt_now > config_.vertical.level_max_tilt_deg &&
           config_.vertical.flight_start_run > 0) {
-        const Eigen::Vector2d step = (pose.translation() - pose_.translation()).head<2>();
-        const double slope =
-            step.norm() > 1e-9
-                ? ground_slope_along(robot_up(pose.linear(), mount_rotation_), step.normalized())
-                : 0.0;
-        const double sign = slope >= 0 ? 1.0 : -1.0;
+        const double sign =
+            pitched_run(pose.translation() - pose_.translation(), pose.linear()) >= 0 ? 1.0 : -1.0;
         pose.translation().z() +=
             sign * climb_slope_.value() *
             std::min(run_since_lowest_tilt_, config_.vertical.flight_start_run);

@@ -235,8 +235,12 @@ class LidarOdometry {
                         StageTimes* times) const;
   void warn_once(const std::string& kind, const std::string& message);
   /// A world step's run over the ground as the robot's pitch says it climbs
-  /// (see `odometry::pitched_run`).
-  double pitched_run(const Eigen::Vector3d& world_step) const;
+  /// (see `odometry::pitched_run`), the robot at sensor attitude `attitude`
+  /// (by default the last pose's).
+  double pitched_run(const Eigen::Vector3d& world_step) const {
+    return pitched_run(world_step, pose_.linear());
+  }
+  double pitched_run(const Eigen::Vector3d& world_step, const Eigen::Matrix3d& attitude) const;
   /// odometry::mast_step from attitude `before` to `after` with this
   /// robot's mount and pivot.
   Eigen::Vector3d mast_step(const Eigen::Matrix3d& before, const Eigen::Matrix3d& after) const {
