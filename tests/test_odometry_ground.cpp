@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "munes/odometry/ground_plane.hpp"
 #include "munes/odometry/local_map.hpp"
@@ -44,6 +47,26 @@ double tilt_deg(const Eigen::Matrix3d& attitude, const Eigen::Vector3d& normal_i
   return std::acos(std::min(1.0, (attitude * normal_in_sensor).z())) / kDeg;
 }
 
+// Fits the floor in still scans of a simulated run (seed 1) at the times
+// `times(segment)` gives for each stairs segment, and hands each fit to
+// `visit(t, sensor pose, fit)`.
+template <typename Times, typename Visit>
+void fit_around_stairs(const std::string& preset, const std::string& scenario, Times times,
+                       Visit visit) {
+  const sim::BuildingSpec spec = sim::building_preset(preset);
+  const sim::BuildingGeometry geometry = sim::build_geometry(spec);
+  const sim::RayCaster caster(geometry.solids);
+  const sim::Motion motion = sim::plan_scenario(spec, geometry, scenario, 1);
+  const Eigen::Isometry3d mount = Eigen::Translation3d(0, 0, 0.75) * Eigen::Isometry3d::Identity();
+  for (const sim::MotionSegment& s : motion.segments) {
+    if (s.kind != "stairs") continue;
+    for (double t : times(s)) {
+      const Eigen::Isometry3d at = sim::sensor_pose(motion, mount, t);
+      visit(t, at, fit_ground_plane(voxel_downsample(scan_at(caster, at), 0.15), at.linear()));
+    }
+  }
+}
+
 }  // namespace
 
 TEST(GroundPlane, FindsTheFloorOfATiltedSensorToAHundredthOfADegree) {
@@ -70,24 +93,20 @@ TEST(GroundPlane, APredictionOffByDegreesDoesNotComeBackAsTheFloor) {
 }
 
 TEST(GroundPlane, OnAFlightOfStairsGivesNothingOrALevelTread) {
-  const sim::BuildingSpec spec = sim::building_preset("building1");
-  const sim::BuildingGeometry geometry = sim::build_geometry(spec);
-  const sim::RayCaster caster(geometry.solids);
-  const sim::Motion motion = sim::plan_scenario(spec, geometry, "stairs", 1);
-  const Eigen::Isometry3d mount = Eigen::Translation3d(0, 0, 0.75) * Eigen::Isometry3d::Identity();
   int scans = 0;
-  for (const sim::MotionSegment& s : motion.segments) {
-    if (s.kind != "stairs") continue;
-    for (double t = s.t_start; t <= s.t_end; t += 0.7) {
-      const Eigen::Isometry3d at = sim::sensor_pose(motion, mount, t);
-      const auto ground =
-          fit_ground_plane(voxel_downsample(scan_at(caster, at), 0.15), at.linear());
-      ++scans;
-      // A slab through the treads' edges (30 deg) would be far off; the
-      // floor at the foot of a flight, a small patch, comes within a degree.
-      if (ground) EXPECT_LT(tilt_deg(at.linear(), ground->normal), 1.0) << "t = " << t;
-    }
-  }
+  fit_around_stairs(
+      "building1", "stairs",
+      [](const sim::MotionSegment& s) {
+        std::vector<double> times;
+        for (double t = s.t_start; t <= s.t_end; t += 0.7) times.push_back(t);
+        return times;
+      },
+      [&](double t, const Eigen::Isometry3d& at, const std::optional<GroundPlane>& ground) {
+        ++scans;
+        // A slab through the treads' edges (30 deg) would be far off; the
+        // floor at the foot of a flight, a small patch, comes within a degree.
+        if (ground) EXPECT_LT(tilt_deg(at.linear(), ground->normal), 1.0) << "t = " << t;
+      });
   EXPECT_GT(scans, 20);
 }
 
@@ -135,4 +154,25 @@ TEST(PositionPrior, PinsTheTranslationAndLeavesTheRotationToTheScan) {
   EXPECT_NEAR(r.pose.translation().x(), 8.08, 0.01);
   const double yaw = std::atan2(r.pose.linear()(1, 0), r.pose.linear()(0, 0));
   EXPECT_LT(std::abs(yaw), 0.3 * kDeg);
+}
+
+TEST(GroundPlane, FindsTheFloorBesideAStairwell) {
+  // Walking up to a flight and off it, the robot sees the flights below
+  // through the stairwell's well: points under the floor, which is still
+  // the floor, and a floor missed here leaves a tilt carried out of the
+  // stairwell to drift z on the next storey.
+  int scans = 0, found = 0;
+  fit_around_stairs(
+      "tower5", "tour",
+      [](const sim::MotionSegment& s) {
+        return std::vector<double>{s.t_start - 3.0, s.t_start - 1.5, s.t_end + 1.5, s.t_end + 3.0};
+      },
+      [&](double t, const Eigen::Isometry3d& at, const std::optional<GroundPlane>& ground) {
+        ++scans;
+        if (!ground) return;
+        ++found;
+        EXPECT_LT(tilt_deg(at.linear(), ground->normal), 0.1) << "t = " << t;
+      });
+  EXPECT_GE(scans, 16);
+  EXPECT_GE(found, scans * 3 / 4) << found << " of " << scans;
 }

@@ -24,12 +24,22 @@ struct GroundPlaneConfig {
   double max_rms = 0.015;  ///< of the inliers [m]
   std::size_t min_points = 150;
   /// Least spread (square root of the middle eigenvalue) [m]: a floor seen
-  /// over several rings, not one tread or one ring's arc.
-  double min_spread = 0.5;
+  /// over several rings, not one tread or one ring's arc. Smaller patches
+  /// (a landing, the floor at a flight's foot, 0.5-0.9 m) take in the
+  /// flight's nosings and come out tilted by up to 0.8 deg. On the stairs
+  /// runs of the three presets (seed 1, from 3 s before to 3 s after the
+  /// flights), planes off by more than 0.3 deg: from 0.5 m, 10 of 78
+  /// (building1), 7 of 73 (tower5), 10 of 78 (campus); from 1 m, 2 of 54,
+  /// 0 of 52, 0 of 50.
+  double min_spread = 1.0;
   /// Largest share of the candidates more than `below` under the plane: a
   /// floor is the lowest surface around; a slab cut through a stairwell
-  /// has the lower treads under it.
-  double max_below_share = 0.05;
+  /// has the lower treads under it. Beside a stairwell the flights below
+  /// are seen through the well, 6-14 % of the candidates: at 5 % half the
+  /// scans there found no floor (tower5 tour 1, 1.5 and 3 s before and after each
+  /// flight), and a tilt carried out of the stairwell drifted z on the
+  /// next storey (tower5 tour 3: 0.4 deg held on the floor after a descent).
+  double max_below_share = 0.3;
   double below = 0.1;
   /// Largest tilt from the predicted vertical [rad]: the plane through the
   /// nosings of a flight (30 deg) is not a floor.

@@ -115,8 +115,8 @@ struct OdometryConfig {
   /// eigenvalues are ~0.006, so this one decides roll and pitch on floors.
   double level_prior_weight = 0.05;
   /// The weight is full for a floor patch spread this wide (square root of
-  /// its middle eigenvalue) and falls with the square below it [m]: the
-  /// floor seen at the foot of a flight (0.5-0.7 m) tilts up to 0.8 deg.
+  /// its middle eigenvalue) and falls with the square below it [m], down
+  /// to GroundPlaneConfig::min_spread.
   double level_full_spread = 1.5;
   GroundPlaneConfig ground;
   /// Where no floor is seen, weight of a prior holding roll and pitch at
