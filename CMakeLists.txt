@@ -30,6 +30,7 @@ file(GLOB_RECURSE MUNES_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/core/*.cpp
      ${CMAKE_SOURCE_DIR}/src/sim/*.cpp
      ${CMAKE_SOURCE_DIR}/src/baro/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/transit/*.cpp
      ${CMAKE_SOURCE_DIR}/src/odometry/*.cpp
      ${CMAKE_SOURCE_DIR}/src/voxel/*.cpp
      ${CMAKE_SOURCE_DIR}/src/planning/*.cpp

@@ -20,6 +20,10 @@ struct SyntheticEffects {
   double stairwell_offset_pa = 20.0;       // stairwell kept above the floors
   double door_transient_pa = 12.0;         // pressure bump when a door opens
   double door_decay_s = 1.5;
+  // Phone barometers filter: no white noise to speak of, but a wander of a
+  // few Pa over seconds (AR(1) with this sigma and correlation time).
+  double wander_pa = 0.0;
+  double wander_tau_s = 3.0;
   unsigned seed = 7;
 };
 
@@ -88,12 +92,17 @@ class SyntheticRecording {
   std::vector<PressureSample> pressure() const {
     std::mt19937 rng(fx_.seed);
     std::normal_distribution<double> noise(0.0, fx_.noise_pa);
+    std::mt19937 wander_rng(fx_.seed + 1);  // its own stream: white noise as without it
+    std::normal_distribution<double> unit(0.0, 1.0);
+    const double keep = std::exp(-1.0 / (fx_.rate_hz * fx_.wander_tau_s));
+    double wander = fx_.wander_pa * unit(wander_rng);
     std::vector<PressureSample> out;
     out.reserve(z_true_.size());
     for (std::size_t i = 0; i < z_true_.size(); ++i) {
       const double t = i / fx_.rate_hz;
       double p = baro::pressure_from_altitude(z_true_[i], fx_.sea_pressure_pa);
-      p += fx_.drift_pa_per_s * t + noise(rng);
+      wander = keep * wander + fx_.wander_pa * std::sqrt(1 - keep * keep) * unit(wander_rng);
+      p += fx_.drift_pa_per_s * t + noise(rng) + wander;
       for (const auto& s : stairwell_)
         if (t >= s.first && t < s.second) p += fx_.stairwell_offset_pa;
       for (double d : doors_)

@@ -147,16 +147,41 @@ TEST(PlateauTracker, FloorsAreAddedOnlyWhereNoneFits) {
   EXPECT_NEAR(floor_of(track, 4)->altitude_m, 13.0, 0.15);
 }
 
-TEST(Transitions, ElevatorRidesFromLidarOverrideTheKind) {
+namespace {
+// Scans at 10 Hz over [t0, t1) that all show the same cues.
+std::vector<transit::ScanCue> scans(double t0, double t1, double msd_m2, double extent_m,
+                                    double change_m) {
+  std::vector<transit::ScanCue> out;
+  for (double t = t0; t < t1; t += 0.1) out.push_back({t, msd_m2, extent_m, change_m});
+  return out;
+}
+}  // namespace
+
+TEST(Transitions, TheLidarCuesOutweighTheVerticalSpeedWhenTheyAgree) {
   SyntheticRecording rec;
-  rec.hold(20).stairs(kStorey, 15).hold(20);
+  rec.hold(20).stairs(kStorey, 15).hold(20);  // a slow climb: 0.24 m/s
   BaroOptions o;
   const auto samples = rec.pressure();
-  ASSERT_EQ(process_pressure(samples, o).track.transitions.at(0).kind, TransitionKind::kStairs);
-  o.elevator_rides = {{20.0, 45.0}};
-  EXPECT_EQ(process_pressure(samples, o).track.transitions.at(0).kind, TransitionKind::kElevator);
-  o.elevator_rides = {{100.0, 110.0}};  // a ride elsewhere: this one was stairs
-  EXPECT_EQ(process_pressure(samples, o).track.transitions.at(0).kind, TransitionKind::kStairs);
+  const Transition alone = process_pressure(samples, o).track.transitions.at(0);
+  ASSERT_EQ(alone.kind, TransitionKind::kStairs);
+  ASSERT_EQ(alone.kind_cues.size(), 1u);
+  EXPECT_TRUE(alone.kind_cues_against.empty());
+  // A closed car around the robot: close, small on every side, unchanging.
+  o.scan_cues = scans(15.0, 50.0, 0.8, 0.9, 0.005);
+  const Transition car = process_pressure(samples, o).track.transitions.at(0);
+  EXPECT_EQ(car.kind, TransitionKind::kElevator);
+  EXPECT_EQ(car.kind_cues.size(), 4u);
+  EXPECT_EQ(car.kind_cues_against, std::vector<std::string>{"vertical_speed_mps"});
+  EXPECT_LT(car.kind_confidence, 0.9);  // the speed disagreed
+  // A narrow stairwell: close returns, but one direction looks along the
+  // flights and the scene changes as the robot climbs.
+  o.scan_cues = scans(15.0, 50.0, 1.8, 3.0, 0.2);
+  const Transition well = process_pressure(samples, o).track.transitions.at(0);
+  EXPECT_EQ(well.kind, TransitionKind::kStairs);
+  EXPECT_EQ(well.kind_cues_against, std::vector<std::string>{"close_returns_share"});
+  // Scans elsewhere say nothing about this change.
+  o.scan_cues = scans(100.0, 110.0, 0.8, 0.9, 0.005);
+  EXPECT_EQ(process_pressure(samples, o).track.transitions.at(0).kind_cues.size(), 1u);
 }
 
 TEST(PlateauTracker, KnownTableWithoutTheStartFloorIsAnInputError) {
@@ -178,5 +203,37 @@ TEST(PlateauTracker, TenSeedsOfStairsAndElevatorEachGiveOneRightTransition) {
     EXPECT_EQ(e.transitions[0].kind, TransitionKind::kElevator) << "seed " << seed;
     EXPECT_NEAR(s.transitions[0].dz_m, kStorey, 0.15) << "seed " << seed;
     EXPECT_NEAR(e.transitions[0].dz_m, -kStorey, 0.15) << "seed " << seed;
+  }
+}
+
+// A phone log (issue 21, case 2): 100 Hz, filtered noise that wanders a few
+// Pa over seconds with 0.1 Pa from sample to sample, standing still first,
+// then stairs (+5 m in 20 s), 50 s on that floor, then a fast elevator
+// (+13 m), then walking on.
+TEST(PlateauTracker, PhoneLogStairsThenElevatorAreTwoTransitionsWithAFloorBetween) {
+  munes::test::SyntheticEffects fx;
+  fx.noise_pa = 0.0;
+  fx.wander_pa = 2.0;  // about 0.17 m
+  fx.wander_tau_s = 3.0;
+  fx.stairwell_offset_pa = 0.0;
+  fx.door_transient_pa = 0.0;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    fx.seed = seed;
+    SyntheticRecording rec(fx);
+    rec.hold(25).stairs(5.0, 16).hold(50).elevator(13.0, 1.5, 1.0).hold(40);
+    const FloorTrack track = run(rec).track;
+    ASSERT_EQ(track.transitions.size(), 2u) << "seed " << seed;
+    const Transition& stairs = track.transitions[0];
+    const Transition& lift = track.transitions[1];
+    EXPECT_EQ(stairs.kind, TransitionKind::kStairs) << "seed " << seed;
+    EXPECT_EQ(lift.kind, TransitionKind::kElevator) << "seed " << seed;
+    // The wander leaves each level about 0.1 m uncertain (0.37 m worst of 5).
+    EXPECT_NEAR(stairs.dz_m, 5.0, 0.5) << "seed " << seed;
+    EXPECT_NEAR(lift.dz_m, 13.0, 0.5) << "seed " << seed;
+    // The climb starts after the 25 s standing still, and a floor lies between.
+    EXPECT_GT(stairs.t_start, 20.0) << "seed " << seed;
+    EXPECT_LT(stairs.t_end, 52.0) << "seed " << seed;
+    EXPECT_GT(lift.t_start, stairs.t_end + 30.0) << "seed " << seed;
+    EXPECT_EQ(stairs.to_floor, lift.from_floor);
   }
 }

@@ -11,13 +11,22 @@ nlohmann::json floors_json(const std::vector<FloorEntry>& floors) {
 
 nlohmann::json transitions_json(const std::vector<Transition>& transitions) {
   nlohmann::json j = nlohmann::json::array();
-  for (const Transition& t : transitions)
+  for (const Transition& t : transitions) {
+    nlohmann::json cues = nlohmann::json::object();
+    for (const transit::KindCue& c : t.kind_cues)
+      cues[c.name] = {{"value", c.value}, {"vote", c.vote}, {"weight", c.weight}};
     j.push_back({{"t_start", t.t_start},
                  {"t_end", t.t_end},
+                 {"t_motion_start_s", t.t_motion_start},
+                 {"t_motion_end_s", t.t_motion_end},
                  {"from_floor", t.from_floor},
                  {"to_floor", t.to_floor},
                  {"dz_m", t.dz_m},
-                 {"kind", to_string(t.kind)}});
+                 {"kind", to_string(t.kind)},
+                 {"kind_confidence", t.kind_confidence},
+                 {"kind_cues", cues},
+                 {"kind_cues_against", t.kind_cues_against}});
+  }
   return j;
 }
 

@@ -17,7 +17,8 @@ BaroResult process_pressure(const std::vector<PressureSample>& samples, const Ba
   const auto tracker = make_floor_tracker(options.method, options.tracker, options.known_floors,
                                           options.start_floor);
   result.track = tracker->track(result.altitudes);
-  apply_elevator_rides(result.track.transitions, options.elevator_rides);
+  classify_kinds(result.track.transitions, options.scan_cues, options.tracker.kind,
+                 options.scan_cue_config);
   return result;
 }
 

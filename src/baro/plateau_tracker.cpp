@@ -19,20 +19,99 @@ struct Span {
   std::size_t first = 0, last = 0;  // inclusive sample indices
 };
 
-// Runs of moving samples, joined across still gaps shorter than merge_gap_s.
-std::vector<Span> find_movements(const std::vector<AltitudeSample>& altitudes,
-                                 const std::vector<AltitudeSample>& speed,
-                                 const FloorTrackerParams& p) {
+// Movements: runs of moving samples joined across still gaps shorter than
+// merge_gap_s. A run at either end of a movement that stays within wiggle_m of
+// the movement's start (or end) is cut off: correlated barometer noise (a
+// phone's filtered wander of a few Pa over seconds) crosses the speed
+// threshold now and then without taking the altitude far, and must not
+// stretch a movement.
+struct Movements {
+  std::vector<Span> spans;
+  std::vector<bool> starts_group;  ///< per span: first of a floor change
+  std::vector<bool> real;          ///< per span: took the altitude wiggle_m or more
+};
+
+std::vector<Span> joined_runs(const std::vector<AltitudeSample>& altitudes,
+                              const std::vector<AltitudeSample>& speed, const FloorTrackerParams& p,
+                              std::vector<bool>& real) {
   std::vector<Span> runs;
   for (std::size_t i = 0; i < speed.size(); ++i) {
     if (std::abs(speed[i].altitude_m) <= p.moving_speed_mps) continue;
-    if (!runs.empty() && (runs.back().last + 1 == i ||
-                          altitudes[i].stamp - altitudes[runs.back().last].stamp < p.merge_gap_s))
+    if (!runs.empty() && runs.back().last + 1 == i)
       runs.back().last = i;
     else
       runs.push_back({i, i});
   }
-  return runs;
+  // How far the samples of [first, last] get from the altitude z.
+  auto reach = [&](std::size_t first, std::size_t last, double z) {
+    double r = 0;
+    for (std::size_t i = first; i <= last; ++i)
+      r = std::max(r, std::abs(altitudes[i].altitude_m - z));
+    return r;
+  };
+  std::vector<Span> joined;
+  for (std::size_t a = 0; a < runs.size();) {
+    std::size_t b = a;  // runs a..b are joined
+    while (b + 1 < runs.size() &&
+           altitudes[runs[b + 1].first].stamp - altitudes[runs[b].last].stamp < p.merge_gap_s)
+      ++b;
+    const std::size_t next = b + 1;
+    const double z0 = altitudes[runs[a].first].altitude_m, z1 = altitudes[runs[b].last].altitude_m;
+    const bool moved = reach(runs[a].first, runs[b].last, z0) >= p.wiggle_m;
+    if (moved) {
+      while (a < b && reach(runs[a].first, runs[a].last, z0) < p.wiggle_m) ++a;
+      while (b > a && reach(runs[b].first, runs[b].last, z1) < p.wiggle_m) --b;
+    }
+    joined.push_back({runs[a].first, runs[b].last});
+    real.push_back(moved);
+    a = next;
+  }
+  return joined;
+}
+
+// Floor changes are the movements that take the altitude wiggle_m or more,
+// joined while less than settle_s lies between them: a stretch that long
+// between two of them is a floor, whatever small movements lie on it. A small
+// movement within settle_s of a floor change is part of it (a pressure step
+// at a stairwell or shaft door, a door's pulse: the floor's level is measured
+// outside them); any other is noise on a floor and dropped.
+Movements find_movements(const std::vector<AltitudeSample>& altitudes,
+                         const std::vector<AltitudeSample>& speed, const FloorTrackerParams& p) {
+  std::vector<bool> real;
+  const std::vector<Span> joined = joined_runs(altitudes, speed, p, real);
+  auto gap = [&](const Span& x, const Span& y) {  // x before y
+    return altitudes[y.first].stamp - altitudes[x.last].stamp;
+  };
+  // Group id of each real movement.
+  std::vector<int> group(joined.size(), -1);
+  int groups = 0;
+  std::size_t last_real = joined.size();
+  for (std::size_t q = 0; q < joined.size(); ++q) {
+    if (!real[q]) continue;
+    const bool joins = last_real < joined.size() && gap(joined[last_real], joined[q]) < p.settle_s;
+    group[q] = joins ? group[last_real] : groups++;
+    last_real = q;
+  }
+  // Small movements take the group of the nearer real movement within settle_s.
+  for (std::size_t q = 0; q < joined.size(); ++q) {
+    if (real[q]) continue;
+    double best = p.settle_s;
+    for (std::size_t r = 0; r < joined.size(); ++r) {
+      if (!real[r]) continue;
+      const double d = r < q ? gap(joined[r], joined[q]) : gap(joined[q], joined[r]);
+      if (d < best) best = d, group[q] = group[r];
+    }
+  }
+  Movements out;
+  int previous = -1;
+  for (std::size_t q = 0; q < joined.size(); ++q) {
+    if (group[q] < 0) continue;
+    out.spans.push_back(joined[q]);
+    out.starts_group.push_back(group[q] != previous);
+    out.real.push_back(real[q]);
+    previous = group[q];
+  }
+  return out;
 }
 
 // Samples of a plateau [first, last] that measure its level next to a
@@ -115,7 +194,8 @@ struct Movement {
 };
 
 std::vector<Movement> measure(const std::vector<AltitudeSample>& altitudes,
-                              const std::vector<Span>& spans, const FloorTrackerParams& p) {
+                              const Movements& movements, const FloorTrackerParams& p) {
+  const std::vector<Span>& spans = movements.spans;
   std::vector<Movement> out;
   const std::size_t n = altitudes.size();
   // Plateau k lies before span k; plateau spans.size() after the last span.
@@ -125,22 +205,14 @@ std::vector<Movement> measure(const std::vector<AltitudeSample>& altitudes,
         k < spans.size() ? (spans[k].first == 0 ? 0 : spans[k].first - 1) : n - 1;
     return {first, last};
   };
-  auto long_enough = [&](std::size_t k) {
-    if (k == 0 || k == spans.size()) return true;  // the recording's ends
-    const auto [first, last] = plateau(k);
-    return last >= first && altitudes[last].stamp - altitudes[first].stamp >= p.settle_s;
-  };
-  // Groups of spans joined by short stops; group_of[q] = index of q's group.
+  // Groups of spans that make one floor change.
   std::vector<std::pair<std::size_t, std::size_t>> groups;
   for (std::size_t k = 0; k < spans.size();) {
     std::size_t j = k;  // last span of the group
-    while (j + 1 < spans.size() && !long_enough(j + 1)) ++j;
+    while (j + 1 < spans.size() && !movements.starts_group[j + 1]) ++j;
     groups.push_back({k, j});
     k = j + 1;
   }
-  std::vector<std::size_t> group_of(spans.size());
-  for (std::size_t g = 0; g < groups.size(); ++g)
-    for (std::size_t q = groups[g].first; q <= groups[g].second; ++q) group_of[q] = g;
   for (const auto& [k, j] : groups) {
     Movement m;
     m.span = {spans[k].first, spans[j].last};
@@ -153,34 +225,26 @@ std::vector<Movement> measure(const std::vector<AltitudeSample>& altitudes,
     const auto [a_first, a_last] = plateau(j + 1);
     const bool has_before = spans[k].first > b_first || (k == 0 && spans[k].first > 0);
     const bool has_after = spans[j].last < a_last;
-    m.t_start = has_before ? altitudes[spans[k].first - 1].stamp : altitudes[spans[k].first].stamp;
-    m.t_end = has_after ? altitudes[spans[j].last + 1].stamp : altitudes[spans[j].last].stamp;
-    const double t_mid = 0.5 * (m.t_start + m.t_end);
-    // Level windows reach across small wiggles (noise bursts the speed test
-    // took for movement) so they can be as long as level_window_s.
-    auto wiggle = [&](std::size_t q) {  // a lone small span, not part of a floor change
-      const auto [g0, g1] = groups[group_of[q]];
-      return g0 == g1 && std::abs(altitudes[spans[q].last].altitude_m -
-                                  altitudes[spans[q].first].altitude_m) < p.wiggle_m;
-    };
-    std::size_t wb_first = b_first;
-    for (std::size_t q = k; q-- > 0 && wiggle(q) &&
-                            altitudes[spans[k].first].stamp - altitudes[spans[q].first].stamp <
-                                p.level_window_s + p.level_guard_s;)
-      wb_first = q == 0 ? 0 : spans[q - 1].last + 1;
-    std::size_t wa_last = a_last;
-    for (std::size_t q = j + 1; q < spans.size() && wiggle(q) &&
-                                altitudes[spans[q].last].stamp - altitudes[spans[j].last].stamp <
-                                    p.level_window_s + p.level_guard_s;
-         ++q)
-      wa_last = q + 1 < spans.size() ? spans[q + 1].first - 1 : n - 1;
-    const auto before = has_before ? level_samples(altitudes, wb_first, spans[k].first - 1, true, p)
+    const double t_first =
+        has_before ? altitudes[spans[k].first - 1].stamp : altitudes[spans[k].first].stamp;
+    const double t_last =
+        has_after ? altitudes[spans[j].last + 1].stamp : altitudes[spans[j].last].stamp;
+    const double t_mid = 0.5 * (t_first + t_last);
+    const auto before = has_before ? level_samples(altitudes, b_first, spans[k].first - 1, true, p)
                                    : std::vector<std::pair<double, double>>{
-                                         {m.t_start, altitudes[spans[k].first].altitude_m}};
-    const auto after = has_after ? level_samples(altitudes, spans[j].last + 1, wa_last, false, p)
-                                 : std::vector<std::pair<double, double>>{
-                                       {m.t_end, altitudes[spans[j].last].altitude_m}};
+                                         {t_first, altitudes[spans[k].first].altitude_m}};
+    const auto after =
+        has_after
+            ? level_samples(altitudes, spans[j].last + 1, a_last, false, p)
+            : std::vector<std::pair<double, double>>{{t_last, altitudes[spans[j].last].altitude_m}};
     std::tie(m.z_before, m.z_after) = levels_at(before, after, t_mid, p);
+    // The change itself starts and ends with its real movements: the small
+    // ones around it only keep the levels clear of door and zone steps.
+    std::size_t r0 = k, r1 = j;
+    while (r0 < j && !movements.real[r0]) ++r0;
+    while (r1 > r0 && !movements.real[r1]) --r1;
+    m.t_start = spans[r0].first > 0 ? altitudes[spans[r0].first - 1].stamp : t_first;
+    m.t_end = spans[r1].last + 1 < n ? altitudes[spans[r1].last + 1].stamp : t_last;
     out.push_back(m);
   }
   return out;
@@ -232,9 +296,9 @@ class PlateauTracker : public FloorTracker {
         t.from_floor = floor;
         t.to_floor = *label;
         t.dz_m = arrived - leave_frame;
-        t.cruise_speed_mps = cruise_speed(speed, altitudes[m.main.first].stamp,
-                                          altitudes[m.main.last].stamp, params_.kind);
-        t.kind = classify_kind(t.cruise_speed_mps, params_.kind);
+        t.t_motion_start = altitudes[m.main.first].stamp;
+        t.t_motion_end = altitudes[m.main.last].stamp;
+        t.cruise_speed_mps = cruise_speed(speed, t.t_motion_start, t.t_motion_end, params_.kind);
         out.transitions.push_back(t);
         table.record_visit(*label, arrived);
         floor = *label;

@@ -71,8 +71,9 @@ class ThresholdTracker : public FloorTracker {
     for (std::size_t k = 0; k < out.transitions.size(); ++k) {
       Transition& t = out.transitions[k];
       t.dz_m = altitudes[last_index[k]].altitude_m - altitudes[first_index[k]].altitude_m;
+      t.t_motion_start = t.t_start;
+      t.t_motion_end = t.t_end;
       t.cruise_speed_mps = cruise_speed(speed, t.t_start, t.t_end, params_.kind);
-      t.kind = classify_kind(t.cruise_speed_mps, params_.kind);
     }
     for (const FloorEntry& f : table.floors()) out.floors.push_back(f);
     out.final_floor = floor;

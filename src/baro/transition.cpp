@@ -5,10 +5,6 @@
 
 namespace munes::baro {
 
-const char* to_string(TransitionKind kind) {
-  return kind == TransitionKind::kElevator ? "elevator" : "stairs";
-}
-
 double cruise_speed(const std::vector<AltitudeSample>& vertical_speed, double t_start, double t_end,
                     const KindParams& params) {
   std::vector<double> moving;
@@ -23,25 +19,20 @@ double cruise_speed(const std::vector<AltitudeSample>& vertical_speed, double t_
   return moving[k];
 }
 
-TransitionKind classify_kind(double cruise_speed_mps, const KindParams& params) {
-  return cruise_speed_mps >= params.elevator_min_speed_mps ? TransitionKind::kElevator
-                                                           : TransitionKind::kStairs;
-}
-
-void apply_elevator_rides(std::vector<Transition>& transitions,
-                          const std::vector<TimeInterval>& rides, double min_overlap) {
-  if (rides.empty()) return;
+void classify_kinds(std::vector<Transition>& transitions,
+                    const std::vector<transit::ScanCue>& scans, const KindParams& params,
+                    const transit::ScanCueConfig& scan_config) {
   for (Transition& t : transitions) {
-    // A floor change can span more than the ride (the walk in, waiting with
-    // closed doors): it is a ride when most of a ride lies within it, or it
-    // lies mostly within a ride.
-    bool ride = false;
-    for (const TimeInterval& r : rides) {
-      const double overlap = std::max(0.0, std::min(t.t_end, r.end) - std::max(t.t_start, r.start));
-      const double shorter = std::max(std::min(t.t_end - t.t_start, r.end - r.start), 1e-9);
-      ride |= overlap / shorter >= min_overlap;
-    }
-    t.kind = ride ? TransitionKind::kElevator : TransitionKind::kStairs;
+    std::vector<transit::KindCue> cues{
+        transit::vertical_speed_cue(t.cruise_speed_mps, params.cues)};
+    for (transit::KindCue& c :
+         transit::scan_cues_over(scans, t.t_motion_start, t.t_motion_end, scan_config, params.cues))
+      cues.push_back(std::move(c));
+    transit::KindDecision d = transit::decide_kind(std::move(cues));
+    t.kind = d.kind;
+    t.kind_confidence = d.confidence;
+    t.kind_cues = std::move(d.cues);
+    t.kind_cues_against = std::move(d.against);
   }
 }
 

@@ -5,18 +5,18 @@
 #include "commands.hpp"
 #include "munes/baro/baro_json.hpp"
 #include "munes/baro/baro_pipeline.hpp"
-#include "munes/baro/elevator_ride.hpp"
 #include "munes/baro/pressure_unit.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/atomic_file.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/pressure_csv.hpp"
+#include "munes/transit/scan_cues.hpp"
 
 namespace munes::cli {
 namespace {
 
 std::vector<PressureSample> read_input(const BaroCommandOptions& o, baro::SampleReport& report,
-                                       std::vector<baro::TimeInterval>& rides) {
+                                       std::vector<transit::ScanCue>& scan_cues) {
   if (!o.csv.empty()) {
     io::PressureCsvOptions csv;
     csv.time_column = o.time_column;
@@ -32,19 +32,12 @@ std::vector<PressureSample> read_input(const BaroCommandOptions& o, baro::Sample
     io::BagReadOptions bag;
     bag.pressure_topic = o.pressure_topic;
     bag.scan_topic = o.scan_topic;
-    // Scans, when present, tell elevator rides apart (mean squared distance).
-    baro::ElevatorRideDetector detector;
-    std::size_t scans = 0;
+    // Scans, when present, add the LiDAR's cues to the kind of each floor change.
+    transit::ScanCueTracker cues;
     std::function<void(const Scan&)> on_scan;
-    if (!o.no_lidar)
-      on_scan = [&](const Scan& s) {
-        detector.add(s);
-        ++scans;
-      };
+    if (!o.no_lidar) on_scan = [&](const Scan& s) { cues.add(s); };
     io::read_bag(o.bag, bag, on_scan, [&](const PressureSample& s) { samples.push_back(s); });
-    detector.finish();
-    if (scans > 0)
-      for (const auto& r : detector.intervals()) rides.push_back({r.t_start, r.t_end});
+    scan_cues = cues.cues();
     if (samples.empty()) throw InputError(o.bag + " has no messages on " + o.pressure_topic);
     report.read = samples.size();
     return samples;
@@ -61,10 +54,15 @@ void print_text(const baro::BaroResult& r, baro::FloorMethod method) {
     std::printf("  %4d  %8.2f m  %s%d visits\n", f.index, f.altitude_m, f.known ? "known, " : "",
                 f.visits);
   std::printf("transitions: (t relative to the first sample, %.3f)\n", t0);
-  for (const baro::Transition& t : r.track.transitions)
-    std::printf("  %8.2f .. %8.2f s  %4d -> %4d  dz %+7.2f m  %-8s  %.2f m/s\n", t.t_start - t0,
-                t.t_end - t0, t.from_floor, t.to_floor, t.dz_m, baro::to_string(t.kind),
-                t.cruise_speed_mps);
+  for (const baro::Transition& t : r.track.transitions) {
+    std::string against;
+    for (const std::string& c : t.kind_cues_against) against += (against.empty() ? "" : ", ") + c;
+    std::printf(
+        "  %8.2f .. %8.2f s  %4d -> %4d  dz %+7.2f m  %-8s  %.2f m/s  confidence %.2f%s%s\n",
+        t.t_start - t0, t.t_end - t0, t.from_floor, t.to_floor, t.dz_m, baro::to_string(t.kind),
+        t.cruise_speed_mps, t.kind_confidence,
+        against.empty() ? "" : "  against: ", against.c_str());
+  }
   std::printf("final floor: %d\n", r.track.final_floor);
 }
 
@@ -79,7 +77,7 @@ int run_baro(const BaroCommandOptions& o) {
   options.start_floor = o.start_floor;
   if (!o.floors.empty()) options.known_floors = baro::read_floor_table(o.floors);
   baro::SampleReport report;
-  const std::vector<PressureSample> samples = read_input(o, report, options.elevator_rides);
+  const std::vector<PressureSample> samples = read_input(o, report, options.scan_cues);
   const baro::BaroResult result = baro::process_pressure(samples, options, report);
   if (o.json || !o.out.empty()) {
     const std::string text = baro::result_json(result).dump(2) + "\n";

@@ -122,7 +122,7 @@ void LidarOdometry::warn_once(const std::string& kind, const std::string& messag
 }
 
 void LidarOdometry::update_enclosure(const Scan& scan, OdometryStep* step) {
-  const double msd = baro::mean_squared_distance(scan, config_.enclosure);
+  const double msd = transit::mean_squared_distance(scan, config_.enclosure);
   const bool was = enclosed_;
   if (!std::isnan(msd))
     enclosed_ = enclosed_ ? msd <= config_.enclosure.exit_threshold_m2

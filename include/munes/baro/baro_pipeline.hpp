@@ -15,7 +15,9 @@ struct BaroOptions {
   FloorMethod method = FloorMethod::kPlateau;
   FloorTable known_floors;  ///< empty: floors are found as they come
   int start_floor = 0;
-  std::vector<TimeInterval> elevator_rides;  ///< from the LiDAR detector; empty: barometer only
+  /// Per-scan LiDAR cues (transit::ScanCueTracker); empty: the barometer alone tells the kind.
+  std::vector<transit::ScanCue> scan_cues;
+  transit::ScanCueConfig scan_cue_config;
 };
 
 struct BaroResult {

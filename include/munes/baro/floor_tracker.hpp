@@ -40,8 +40,8 @@ struct FloorTrackerParams {
   /// A floor's level next to a change: samples over at most this much of the
   /// plateau, both sides fitted with one weather-drift slope [s].
   double level_window_s = 40.0;
-  /// Movements that change the altitude less than this are noise for the
-  /// level windows, which reach across them [m].
+  /// A movement that changes the altitude less than this is barometer noise,
+  /// and so is a run at a movement's end that has not moved it this far [m].
   double wiggle_m = 0.5;
   /// Residuals beyond this are down-weighted in the level fit (Huber) [m].
   double level_huber_m = 0.15;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "munes/baro/elevator_ride.hpp"
+#include "munes/transit/enclosure.hpp"
 #include "munes/core/types.hpp"
 #include "munes/odometry/adaptive_threshold.hpp"
 #include "munes/odometry/ground_plane.hpp"
@@ -134,7 +134,7 @@ struct OdometryConfig {
   /// there too made no difference beyond chance).
   UprightSurfacesPrior upright{.level_weight = 3, .plumb_weight = 3};
   /// A closed lift car, detected as in the paper by the mean squared point
-  /// distance (include/munes/baro/elevator_ride.hpp), but tighter: the
+  /// distance (include/munes/transit/enclosure.hpp), but tighter: the
   /// paper's 2.5 m^2 with its 4 s minimum decides rides afterwards, while
   /// holding the pose must start at once, and stair landings come down to
   /// 1.4 m^2 (a 1.6 x 1.4 m car is 0.7 m^2). Below `enter` until above
@@ -146,7 +146,7 @@ struct OdometryConfig {
   /// pulls the pose: the map is rebuilt from the new scans, the pose kept
   /// (the barometer supplies the height change).
   bool hold_in_enclosure = true;
-  baro::ElevatorRideConfig enclosure{1.0, 2.5, 4.0};
+  transit::EnclosureConfig enclosure{1.0, 2.5, 4.0};
   bool keep_keyframes = true;  ///< store keyframes (with their scans) in memory
 };
 

@@ -4,28 +4,28 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "munes/baro/elevator_ride.hpp"
 #include "munes/io/pcd.hpp"
 #include "munes/sim/simulate.hpp"
+#include "munes/transit/enclosure.hpp"
 #include "support/run_cli.hpp"
 
 using namespace munes;
 
-TEST(ElevatorRide, RealSmallRoomIsNotAnElevator) {
+TEST(Enclosure, RealSmallRoomIsNotAnElevator) {
   // A real VLP-16 scan of a small room (median range 1.7 m).
   const Scan room = io::read_pcd_scan(std::string(MUNES_REAL_DATA_DIR) + "/lidar/vlp16-room.pcd");
-  const double msd = baro::mean_squared_distance(room);
-  EXPECT_GT(msd, baro::ElevatorRideConfig{}.enter_threshold_m2) << "msd " << msd;
+  const double msd = transit::mean_squared_distance(room);
+  EXPECT_GT(msd, transit::EnclosureConfig{}.enter_threshold_m2) << "msd " << msd;
   RecordProperty("room_msd_m2", std::to_string(msd));
   // Even if the robot stood there for a minute, no ride is detected.
-  baro::ElevatorRideDetector det;
+  transit::EnclosureDetector det;
   for (int k = 0; k < 600; ++k) det.add(0.1 * k, msd);
   det.finish();
   EXPECT_TRUE(det.intervals().empty());
 }
 
-TEST(ElevatorRide, HysteresisAndMinimumDuration) {
-  baro::ElevatorRideDetector det;
+TEST(Enclosure, HysteresisAndMinimumDuration) {
+  transit::EnclosureDetector det;
   double t = 0;
   auto feed = [&](double seconds, double msd) {
     for (double end = t + seconds; t < end - 1e-9; t += 0.1) det.add(t, msd);
@@ -44,13 +44,13 @@ TEST(ElevatorRide, HysteresisAndMinimumDuration) {
   EXPECT_NEAR(det.intervals()[0].mean_squared_distance, 1.14, 0.05);
 }
 
-TEST(ElevatorRide, SimulatedRideIsFoundAndCoversTheCarMotion) {
+TEST(Enclosure, SimulatedRideIsFoundAndCoversTheCarMotion) {
   const sim::BuildingSpec spec = sim::building_preset("building1");
   sim::SimulationConfig cfg;
   cfg.scenario = "elevator";
   cfg.seed = 2;
   cfg.lidar.azimuth_step_deg = 1.0;  // coarser: the mean is what matters
-  baro::ElevatorRideDetector det;
+  transit::EnclosureDetector det;
   sim::SimulationSink sink;
   sink.on_scan = [&](const Scan& s) { det.add(s); };
   const sim::SimulationResult r = sim::simulate(spec, cfg, sink);
@@ -76,10 +76,10 @@ TEST(ElevatorRide, SimulatedRideIsFoundAndCoversTheCarMotion) {
   RecordProperty("ride_msd_m2", std::to_string(ride.mean_squared_distance));
 }
 
-TEST(ElevatorRide, BaroCommandUsesTheScansOfABag) {
-  const std::string out = (std::filesystem::temp_directory_path() /
-                           ("munes_baro_lidar_" + std::to_string(::getpid())))
-                              .string();
+TEST(Enclosure, BaroCommandUsesTheScansOfABag) {
+  const std::string out =
+      (std::filesystem::temp_directory_path() / ("munes_baro_lidar_" + std::to_string(::getpid())))
+          .string();
   std::filesystem::remove_all(out);
   auto r = munes::test::run_cli(
       "simulate --scenario tour --building building1 --seed 3 "

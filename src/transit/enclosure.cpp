@@ -1,11 +1,11 @@
-#include "munes/baro/elevator_ride.hpp"
+#include "munes/transit/enclosure.hpp"
 
 #include <cmath>
 #include <limits>
 
-namespace munes::baro {
+namespace munes::transit {
 
-double mean_squared_distance(const Scan& scan, const ElevatorRideConfig& c) {
+double mean_squared_distance(const Scan& scan, const EnclosureConfig& c) {
   double sum = 0;
   std::size_t n = 0;
   const double max2 = c.max_range_m * c.max_range_m;
@@ -19,7 +19,7 @@ double mean_squared_distance(const Scan& scan, const ElevatorRideConfig& c) {
   return n >= c.min_points ? sum / n : std::numeric_limits<double>::quiet_NaN();
 }
 
-bool ElevatorRideDetector::add(double stamp, double msd) {
+bool EnclosureDetector::add(double stamp, double msd) {
   last_ = stamp;
   if (std::isnan(msd)) return inside_;  // not judged: keep the state
   if (!inside_) {
@@ -54,10 +54,10 @@ bool ElevatorRideDetector::add(double stamp, double msd) {
   return inside_;
 }
 
-void ElevatorRideDetector::finish() {
+void EnclosureDetector::finish() {
   if (inside_)
     intervals_.push_back({start_, above_since_ >= 0 ? above_since_ : last_, n_ ? sum_ / n_ : 0});
   inside_ = candidate_ = false;
 }
 
-}  // namespace munes::baro
+}  // namespace munes::transit
