@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "baro_synthetic.hpp"
 #include "munes/baro/pressure_altitude.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/bag.hpp"
@@ -166,4 +167,38 @@ TEST(PressureCsv, TimeAsSecondsOrIso8601) {
   EXPECT_NEAR(munes::io::parse_time_seconds("2017-02-04 16:43:23"), 1486226603.0, 1e-6);
   EXPECT_TRUE(std::isnan(munes::io::parse_time_seconds("yesterday")));
   EXPECT_TRUE(std::isnan(munes::io::parse_time_seconds("")));
+}
+
+// Issue 21, case 2, as a user gives it: a 100 Hz phone log in hPa, standing
+// still, stairs up 5 m, 50 s on that floor, a fast lift up 13 m, walking on.
+// The default method must find both changes, as the paper's rule does.
+TEST_F(BaroCli, PhoneLogInHpaGivesStairsThenElevatorWithBothMethods) {
+  munes::test::SyntheticEffects fx;
+  fx.noise_pa = 0.0;
+  fx.wander_pa = 2.0;
+  fx.stairwell_offset_pa = 0.0;
+  fx.door_transient_pa = 0.0;
+  munes::test::SyntheticRecording rec(fx);
+  rec.hold(25).stairs(5.0, 16).hold(50).elevator(13.0, 1.5, 1.0).hold(40);
+  std::string csv = "time,pressure\n";
+  for (const munes::PressureSample& s : rec.pressure()) {
+    char line[64];
+    std::snprintf(line, sizeof line, "%.2f,%.4f\n", 1500000000.0 + s.stamp, s.pressure_pa / 100.0);
+    csv += line;
+  }
+  const std::string path = write("phone.csv", csv);
+  for (const std::string method : {"plateau", "threshold"}) {
+    SCOPED_TRACE(method);
+    ASSERT_EQ(munes("baro --csv " + path + " --pressure-unit hPa --json --method " + method), 0)
+        << err_;
+    const auto t = nlohmann::json::parse(out_)["transitions"];
+    ASSERT_EQ(t.size(), 2u) << out_;
+    EXPECT_EQ(t[0]["kind"], "stairs");
+    EXPECT_EQ(t[1]["kind"], "elevator");
+    EXPECT_EQ(t[0]["to_floor"], t[1]["from_floor"]);
+    // Each change has its own span, and the floor between them lasts tens of seconds.
+    EXPECT_GT(t[0]["t_start"].get<double>(), 1500000000.0 + 20.0);
+    EXPECT_GT(t[1]["t_start"].get<double>() - t[0]["t_end"].get<double>(), 30.0);
+    EXPECT_NEAR(t[0]["dz_m"].get<double>() + t[1]["dz_m"].get<double>(), 18.0, 0.8);
+  }
 }

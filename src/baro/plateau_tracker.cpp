@@ -296,9 +296,14 @@ class PlateauTracker : public FloorTracker {
         t.from_floor = floor;
         t.to_floor = *label;
         t.dz_m = arrived - leave_frame;
-        t.t_motion_start = altitudes[m.main.first].stamp;
-        t.t_motion_end = altitudes[m.main.last].stamp;
-        t.cruise_speed_mps = cruise_speed(speed, t.t_motion_start, t.t_motion_end, params_.kind);
+        const double main_start = altitudes[m.main.first].stamp;
+        const double main_end = altitudes[m.main.last].stamp;
+        // The LiDAR is asked about the middle of the part, where a robot in a lift
+        // is surely in the closed car; the speed is taken over all of it, since in
+        // a pressurised stairwell the door's pressure step can be most of the
+        // part's change, and its middle then the step, not the flights.
+        std::tie(t.t_motion_start, t.t_motion_end) = change_core(altitudes, main_start, main_end);
+        t.cruise_speed_mps = cruise_speed(speed, main_start, main_end, params_.kind);
         out.transitions.push_back(t);
         table.record_visit(*label, arrived);
         floor = *label;

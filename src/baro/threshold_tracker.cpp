@@ -2,6 +2,7 @@
 // floor's reference altitude passes the threshold (2.5 m). The new floor's
 // reference is its table altitude, or one storey on.
 #include <cmath>
+#include <tuple>
 
 #include "trackers.hpp"
 
@@ -71,8 +72,7 @@ class ThresholdTracker : public FloorTracker {
     for (std::size_t k = 0; k < out.transitions.size(); ++k) {
       Transition& t = out.transitions[k];
       t.dz_m = altitudes[last_index[k]].altitude_m - altitudes[first_index[k]].altitude_m;
-      t.t_motion_start = t.t_start;
-      t.t_motion_end = t.t_end;
+      std::tie(t.t_motion_start, t.t_motion_end) = change_core(altitudes, t.t_start, t.t_end);
       t.cruise_speed_mps = cruise_speed(speed, t.t_start, t.t_end, params_.kind);
     }
     for (const FloorEntry& f : table.floors()) out.floors.push_back(f);

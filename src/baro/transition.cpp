@@ -5,6 +5,25 @@
 
 namespace munes::baro {
 
+std::pair<double, double> change_core(const std::vector<AltitudeSample>& altitudes, double t_start,
+                                      double t_end, double fraction) {
+  auto first = std::lower_bound(altitudes.begin(), altitudes.end(), t_start,
+                                [](const AltitudeSample& s, double t) { return s.stamp < t; });
+  auto last = std::upper_bound(first, altitudes.end(), t_end,
+                               [](double t, const AltitudeSample& s) { return t < s.stamp; });
+  if (last - first < 2) return {t_start, t_end};
+  const double z0 = first->altitude_m, dz = (last - 1)->altitude_m - z0;
+  const double sign = dz < 0 ? -1.0 : 1.0;
+  double a = t_start, b = t_end;
+  bool found = false;
+  for (auto it = first; it != last; ++it) {
+    const double covered = sign * (it->altitude_m - z0);
+    if (!found && covered >= fraction * std::abs(dz)) a = it->stamp, found = true;
+    if (covered <= (1 - fraction) * std::abs(dz)) b = it->stamp;
+  }
+  return a < b ? std::pair{a, b} : std::pair{t_start, t_end};
+}
+
 double cruise_speed(const std::vector<AltitudeSample>& vertical_speed, double t_start, double t_end,
                     const KindParams& params) {
   std::vector<double> moving;

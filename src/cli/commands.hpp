@@ -22,7 +22,7 @@ struct SimulateOptions {
   unsigned long long seed = 0;
   double duration = 0;
   std::string out;
-  bool clean = false;              ///< barometer without systematic effects
+  bool clean = false;  ///< barometer without systematic effects
   double azimuth_step_deg = 0.2;
   double lidar_rate_hz = 10;
   double baro_rate_hz = 50;
@@ -83,8 +83,8 @@ struct NavigationOptions {
   std::string map_dir;   // a map folder (`munes simulate --map-out`, later `munes map`)
   std::string voxels;    // a voxel CSV
   double voxel_size = 0.5;
-  double robot_radius = 0.3;  // --map: clearance from obstacles [m]
-  int max_ground_ring = 4;    // --map: rings 0..this are ground channels
+  double robot_radius = 0.3;           // --map: clearance from obstacles [m]
+  int max_ground_ring = 4;             // --map: rings 0..this are ground channels
   std::vector<std::string> elevators;  // "ID=FLOOR": where each car waits
   bool call_ahead = false;
   bool no_stairs = false;
@@ -105,7 +105,7 @@ int run_plan(const PlanOptions& o);
 
 struct TourCliOptions {
   NavigationOptions nav;
-  std::string stops_file;  // YAML: stops: ["F:x,y", ...], the first is the start
+  std::string stops_file;         // YAML: stops: ["F:x,y", ...], the first is the start
   std::string order = "optimal";  // optimal | fixed
   bool return_to_start = false;
 };
@@ -119,6 +119,19 @@ struct EvalBaroSimOptions {
   bool json = false;
 };
 int run_eval_baro_sim(const EvalBaroSimOptions& o);
+
+/// `munes eval kinds`: stairs or elevator on simulated runs, with the LiDAR's
+/// cues and with the barometer alone.
+struct EvalKindsOptions {
+  std::vector<std::string> buildings{"building1", "tower5", "campus"};
+  std::vector<std::string> scenarios{"stairs", "elevator"};
+  int seeds = 30;
+  unsigned long long first_seed = 1;
+  double azimuth_step_deg = 0.2;
+  std::vector<double> mount{0, 0, 0.75, 0, 0, 0};  ///< x y z [m] roll pitch yaw [deg]
+  bool json = false;
+};
+int run_eval_kinds(const EvalKindsOptions& o);
 
 /// `munes odometry`: LiDAR odometry of a bag's scans to a TUM trajectory.
 struct OdometryOptions {

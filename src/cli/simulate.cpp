@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "mount.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/atomic_file.hpp"
 #include "munes/io/bag.hpp"
@@ -41,12 +42,7 @@ sim::SimulationConfig to_config(const SimulateOptions& o) {
   c.barometer.rate_hz = o.baro_rate_hz;
   c.barometer.white_sigma_pa = o.baro_noise_pa;
   c.barometer.clean = o.clean;
-  if (o.mount.size() != 6) throw InputError("--mount needs six numbers: x y z roll pitch yaw");
-  const double d2r = M_PI / 180;
-  c.mount = Eigen::Translation3d(o.mount[0], o.mount[1], o.mount[2]) *
-            Eigen::AngleAxisd(o.mount[5] * d2r, Eigen::Vector3d::UnitZ()) *
-            Eigen::AngleAxisd(o.mount[4] * d2r, Eigen::Vector3d::UnitY()) *
-            Eigen::AngleAxisd(o.mount[3] * d2r, Eigen::Vector3d::UnitX());
+  c.mount = mount_from_option(o.mount);
   return c;
 }
 

@@ -16,8 +16,8 @@ using transit::TransitionKind;
 struct Transition {
   double t_start = 0;  ///< [s] last still moment on the floor left
   double t_end = 0;    ///< [s] first still moment on the floor reached
-  /// [s] the vertical movement that tells the kind (the largest part of the
-  /// change, without stops on the way)
+  /// [s] the middle of the vertical movement that tells the kind (change_core
+  /// of the largest part of the change, without stops on the way)
   double t_motion_start = 0, t_motion_end = 0;
   int from_floor = 0;
   int to_floor = 0;
@@ -38,6 +38,14 @@ struct KindParams {
   double moving_speed_mps = 0.08;
   transit::KindCueParams cues;
 };
+
+/// The middle of a vertical movement over [t_start, t_end] (altitudes sorted by
+/// stamp): from the first sample that has covered `fraction` of the change to
+/// the last that has not yet covered 1 - fraction of it. Door pulses, a shaft's
+/// stack step and the walk in or out lie at a movement's ends; the middle is
+/// where the robot is surely in the car or on the flights.
+std::pair<double, double> change_core(const std::vector<AltitudeSample>& altitudes, double t_start,
+                                      double t_end, double fraction = 0.25);
 
 /// Cruise speed over [t_start, t_end] of a vertical-speed profile (sorted by stamp).
 double cruise_speed(const std::vector<AltitudeSample>& vertical_speed, double t_start, double t_end,

@@ -1,0 +1,165 @@
+#include "munes/eval/transition_kinds.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "munes/baro/baro_json.hpp"
+#include "munes/baro/baro_pipeline.hpp"
+#include "munes/sim/simulate.hpp"
+#include "munes/transit/scan_cues.hpp"
+
+namespace munes::eval {
+namespace {
+
+struct Run {
+  std::vector<KindTrial> trials;
+  int extra = 0;
+};
+
+// The found change that overlaps the true one (5 s of slack) between the same floors.
+const baro::Transition* match(const std::vector<baro::Transition>& found, std::vector<bool>& used,
+                              const sim::MotionSegment& s, double epoch) {
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    const baro::Transition& d = found[k];
+    if (used[k] || d.from_floor != s.from_floor || d.to_floor != s.to_floor) continue;
+    if (d.t_start > epoch + s.t_end + 5.0 || d.t_end < epoch + s.t_start - 5.0) continue;
+    used[k] = true;
+    return &d;
+  }
+  return nullptr;
+}
+
+Run run_one(const sim::BuildingSpec& spec, const std::string& scenario, std::uint64_t seed,
+            const TransitionKindsOptions& o) {
+  sim::SimulationConfig cfg;
+  cfg.scenario = scenario;
+  cfg.seed = seed;
+  cfg.lidar.azimuth_step_deg = o.azimuth_step_deg;
+  cfg.mount = o.mount;
+  transit::ScanCueTracker cues;
+  std::vector<PressureSample> pressure;
+  sim::SimulationSink sink;
+  sink.on_scan = [&](const Scan& s) { cues.add(s); };
+  sink.on_pressure = [&](const PressureSample& p) { pressure.push_back(p); };
+  const sim::SimulationResult sim = sim::simulate(spec, cfg, sink);
+
+  baro::BaroOptions options;
+  options.start_floor = sim.motion.segments.front().floor;
+  const auto without = baro::process_pressure(pressure, options).track.transitions;
+  options.scan_cues = cues.cues();
+  const auto with = baro::process_pressure(pressure, options).track.transitions;
+
+  Run run;
+  std::vector<bool> used_with(with.size(), false), used_without(without.size(), false);
+  for (const sim::MotionSegment& s : sim.motion.segments) {
+    if (s.kind == "floor") continue;
+    KindTrial t;
+    t.building = spec.name;
+    t.scenario = scenario;
+    t.seed = seed;
+    t.true_kind = s.kind;
+    t.t_start_s = sim.epoch + s.t_start;
+    t.t_end_s = sim.epoch + s.t_end;
+    if (const baro::Transition* d = match(with, used_with, s, sim.epoch))
+      t.found_with_lidar = true, t.with_lidar = *d;
+    if (const baro::Transition* d = match(without, used_without, s, sim.epoch))
+      t.found_without = true, t.without = *d;
+    run.trials.push_back(t);
+  }
+  for (bool u : used_with) run.extra += u ? 0 : 1;
+  return run;
+}
+
+}  // namespace
+
+TransitionKindsResult evaluate_transition_kinds(const TransitionKindsOptions& o) {
+  TransitionKindsResult result;
+  for (const std::string& b : o.buildings) {
+    const sim::BuildingSpec spec = sim::building_from_name_or_file(b);
+    for (const std::string& scenario : o.scenarios) {
+      std::vector<Run> runs(static_cast<std::size_t>(std::max(o.seeds, 0)));
+      tbb::parallel_for(0, o.seeds, [&](int k) {
+        runs[k] = run_one(spec, scenario, o.first_seed + static_cast<std::uint64_t>(k), o);
+      });
+      KindSummaryRow row;
+      row.building = spec.name;
+      row.scenario = scenario;
+      row.runs = o.seeds;
+      for (const Run& r : runs) {
+        row.extra += r.extra;
+        for (const KindTrial& t : r.trials) {
+          ++row.transitions;
+          row.right_with_lidar += t.right_with_lidar();
+          row.right_without += t.right_without();
+          result.trials.push_back(t);
+        }
+      }
+      result.rows.push_back(row);
+    }
+  }
+  return result;
+}
+
+std::string transition_kinds_text(const TransitionKindsResult& r) {
+  std::ostringstream out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-12s %-9s %5s %12s %7s %16s %16s\n", "building", "scenario",
+                "runs", "transitions", "extra", "right (LiDAR)", "right (baro)");
+  out << line;
+  int total = 0, with = 0, without = 0;
+  for (const KindSummaryRow& row : r.rows) {
+    std::snprintf(line, sizeof line, "%-12s %-9s %5d %12d %7d %10d %5.1f%% %10d %5.1f%%\n",
+                  row.building.c_str(), row.scenario.c_str(), row.runs, row.transitions, row.extra,
+                  row.right_with_lidar, 100.0 * row.right_with_lidar / std::max(row.transitions, 1),
+                  row.right_without, 100.0 * row.right_without / std::max(row.transitions, 1));
+    out << line;
+    total += row.transitions, with += row.right_with_lidar, without += row.right_without;
+  }
+  std::snprintf(
+      line, sizeof line,
+      "all: %d transitions, right with the LiDAR %d (%.1f %%), barometer alone %d (%.1f %%)\n",
+      total, with, 100.0 * with / std::max(total, 1), without,
+      100.0 * without / std::max(total, 1));
+  out << line;
+  for (const KindTrial& t : r.trials) {
+    if (t.right_with_lidar() && t.right_without()) continue;
+    std::snprintf(line, sizeof line,
+                  "  wrong or missed: %s %s seed %llu, true %s: LiDAR %s, baro %s\n",
+                  t.building.c_str(), t.scenario.c_str(), static_cast<unsigned long long>(t.seed),
+                  t.true_kind.c_str(), t.found_with_lidar ? to_string(t.with_lidar.kind) : "missed",
+                  t.found_without ? to_string(t.without.kind) : "missed");
+    out << line;
+  }
+  return out.str();
+}
+
+std::string transition_kinds_json(const TransitionKindsResult& r) {
+  nlohmann::json j;
+  j["format"] = "munes-eval-transition-kinds/1";
+  j["rows"] = nlohmann::json::array();
+  for (const KindSummaryRow& row : r.rows)
+    j["rows"].push_back({{"building", row.building},
+                         {"scenario", row.scenario},
+                         {"runs", row.runs},
+                         {"transitions", row.transitions},
+                         {"extra", row.extra},
+                         {"right_with_lidar", row.right_with_lidar},
+                         {"right_barometer_only", row.right_without}});
+  j["trials"] = nlohmann::json::array();
+  for (const KindTrial& t : r.trials) {
+    nlohmann::json o{{"building", t.building},   {"scenario", t.scenario},
+                     {"seed", t.seed},           {"true_kind", t.true_kind},
+                     {"t_start_s", t.t_start_s}, {"t_end_s", t.t_end_s}};
+    o["with_lidar"] =
+        t.found_with_lidar ? baro::transitions_json({t.with_lidar})[0] : nlohmann::json();
+    o["barometer_only"] =
+        t.found_without ? baro::transitions_json({t.without})[0] : nlohmann::json();
+    j["trials"].push_back(o);
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace munes::eval
