@@ -93,14 +93,20 @@ Movements find_movements(const std::vector<AltitudeSample>& altitudes,
     last_real = q;
   }
   // Small movements take the group of the nearer real movement within settle_s.
+  const std::size_t none = joined.size();
+  std::vector<std::size_t> next_real(joined.size() + 1, none);
+  for (std::size_t q = joined.size(); q-- > 0;) next_real[q] = real[q] ? q : next_real[q + 1];
+  std::size_t prev_real = none;
   for (std::size_t q = 0; q < joined.size(); ++q) {
-    if (real[q]) continue;
-    double best = p.settle_s;
-    for (std::size_t r = 0; r < joined.size(); ++r) {
-      if (!real[r]) continue;
-      const double d = r < q ? gap(joined[r], joined[q]) : gap(joined[q], joined[r]);
-      if (d < best) best = d, group[q] = group[r];
+    if (real[q]) {
+      prev_real = q;
+      continue;
     }
+    const std::size_t after = next_real[q];
+    const double d_before = prev_real != none ? gap(joined[prev_real], joined[q]) : p.settle_s;
+    const double d_after = after != none ? gap(joined[q], joined[after]) : p.settle_s;
+    if (std::min(d_before, d_after) < p.settle_s)
+      group[q] = d_before <= d_after ? group[prev_real] : group[after];
   }
   Movements out;
   int previous = -1;
