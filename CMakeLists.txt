@@ -13,6 +13,7 @@ option(MUNES_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
+find_package(Ceres REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -31,6 +32,7 @@ file(GLOB_RECURSE MUNES_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/sim/*.cpp
      ${CMAKE_SOURCE_DIR}/src/baro/*.cpp
      ${CMAKE_SOURCE_DIR}/src/transit/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/graph/*.cpp
      ${CMAKE_SOURCE_DIR}/src/odometry/*.cpp
      ${CMAKE_SOURCE_DIR}/src/voxel/*.cpp
      ${CMAKE_SOURCE_DIR}/src/planning/*.cpp
@@ -43,7 +45,7 @@ target_include_directories(munes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_link_libraries(munes PUBLIC Eigen3::Eigen TBB::tbb yaml-cpp spdlog::spdlog
-                      nlohmann_json::nlohmann_json PRIVATE embree)
+                      nlohmann_json::nlohmann_json PRIVATE embree Ceres::ceres)
 target_compile_options(munes PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # ---------------------------------------------------------------- ROS1 bag adapter
