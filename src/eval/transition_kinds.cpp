@@ -9,6 +9,7 @@
 #include "munes/baro/baro_json.hpp"
 #include "munes/baro/baro_pipeline.hpp"
 #include "munes/sim/simulate.hpp"
+#include "munes/transit/enclosure.hpp"
 #include "munes/transit/scan_cues.hpp"
 
 namespace munes::eval {
@@ -32,6 +33,16 @@ const baro::Transition* match(const std::vector<baro::Transition>& found, std::v
   return nullptr;
 }
 
+std::string msd_rule(const baro::Transition& t,
+                     const std::vector<transit::EnclosedInterval>& rides) {
+  for (const transit::EnclosedInterval& r : rides) {
+    const double overlap = std::min(t.t_end, r.t_end) - std::max(t.t_start, r.t_start);
+    const double shorter = std::max(std::min(t.t_end - t.t_start, r.t_end - r.t_start), 1e-9);
+    if (overlap / shorter >= 0.5) return "elevator";
+  }
+  return "stairs";
+}
+
 Run run_one(const sim::BuildingSpec& spec, const std::string& scenario, std::uint64_t seed,
             const TransitionKindsOptions& o) {
   sim::SimulationConfig cfg;
@@ -40,11 +51,16 @@ Run run_one(const sim::BuildingSpec& spec, const std::string& scenario, std::uin
   cfg.lidar.azimuth_step_deg = o.azimuth_step_deg;
   cfg.mount = o.mount;
   transit::ScanCueTracker cues;
+  transit::EnclosureDetector rides;
   std::vector<PressureSample> pressure;
   sim::SimulationSink sink;
-  sink.on_scan = [&](const Scan& s) { cues.add(s); };
+  sink.on_scan = [&](const Scan& s) {
+    cues.add(s);
+    rides.add(s);
+  };
   sink.on_pressure = [&](const PressureSample& p) { pressure.push_back(p); };
   const sim::SimulationResult sim = sim::simulate(spec, cfg, sink);
+  rides.finish();
 
   baro::BaroOptions options;
   options.start_floor = sim.motion.segments.front().floor;
@@ -63,8 +79,10 @@ Run run_one(const sim::BuildingSpec& spec, const std::string& scenario, std::uin
     t.true_kind = s.kind;
     t.t_start_s = sim.epoch + s.t_start;
     t.t_end_s = sim.epoch + s.t_end;
-    if (const baro::Transition* d = match(with, used_with, s, sim.epoch))
+    if (const baro::Transition* d = match(with, used_with, s, sim.epoch)) {
       t.found_with_lidar = true, t.with_lidar = *d;
+      t.msd_rule_kind = msd_rule(*d, rides.intervals());
+    }
     if (const baro::Transition* d = match(without, used_without, s, sim.epoch))
       t.found_without = true, t.without = *d;
     run.trials.push_back(t);
@@ -94,6 +112,7 @@ TransitionKindsResult evaluate_transition_kinds(const TransitionKindsOptions& o)
           ++row.transitions;
           row.right_with_lidar += t.right_with_lidar();
           row.right_without += t.right_without();
+          row.right_msd_rule += t.msd_rule_kind == t.true_kind;
           result.trials.push_back(t);
         }
       }
@@ -106,15 +125,17 @@ TransitionKindsResult evaluate_transition_kinds(const TransitionKindsOptions& o)
 std::string transition_kinds_text(const TransitionKindsResult& r) {
   std::ostringstream out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-12s %-9s %5s %12s %7s %16s %16s\n", "building", "scenario",
-                "runs", "transitions", "extra", "right (LiDAR)", "right (baro)");
+  std::snprintf(line, sizeof line, "%-12s %-9s %5s %12s %7s %16s %16s %16s\n", "building",
+                "scenario", "runs", "transitions", "extra", "right (LiDAR)", "right (baro)",
+                "msd rule");
   out << line;
   int total = 0, with = 0, without = 0;
   for (const KindSummaryRow& row : r.rows) {
-    std::snprintf(line, sizeof line, "%-12s %-9s %5d %12d %7d %10d %5.1f%% %10d %5.1f%%\n",
+    std::snprintf(line, sizeof line, "%-12s %-9s %5d %12d %7d %10d %5.1f%% %10d %5.1f%% %16d\n",
                   row.building.c_str(), row.scenario.c_str(), row.runs, row.transitions, row.extra,
                   row.right_with_lidar, 100.0 * row.right_with_lidar / std::max(row.transitions, 1),
-                  row.right_without, 100.0 * row.right_without / std::max(row.transitions, 1));
+                  row.right_without, 100.0 * row.right_without / std::max(row.transitions, 1),
+                  row.right_msd_rule);
     out << line;
     total += row.transitions, with += row.right_with_lidar, without += row.right_without;
   }
@@ -147,12 +168,14 @@ std::string transition_kinds_json(const TransitionKindsResult& r) {
                          {"transitions", row.transitions},
                          {"extra", row.extra},
                          {"right_with_lidar", row.right_with_lidar},
-                         {"right_barometer_only", row.right_without}});
+                         {"right_barometer_only", row.right_without},
+                         {"right_msd_rule", row.right_msd_rule}});
   j["trials"] = nlohmann::json::array();
   for (const KindTrial& t : r.trials) {
-    nlohmann::json o{{"building", t.building},   {"scenario", t.scenario},
-                     {"seed", t.seed},           {"true_kind", t.true_kind},
-                     {"t_start_s", t.t_start_s}, {"t_end_s", t.t_end_s}};
+    nlohmann::json o{
+        {"building", t.building},          {"scenario", t.scenario},   {"seed", t.seed},
+        {"true_kind", t.true_kind},        {"t_start_s", t.t_start_s}, {"t_end_s", t.t_end_s},
+        {"msd_rule_kind", t.msd_rule_kind}};
     o["with_lidar"] =
         t.found_with_lidar ? baro::transitions_json({t.with_lidar})[0] : nlohmann::json();
     o["barometer_only"] =

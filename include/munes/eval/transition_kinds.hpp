@@ -29,6 +29,10 @@ struct KindTrial {
   double t_start_s = 0, t_end_s = 0;  ///< the true change
   bool found_with_lidar = false, found_without = false;
   baro::Transition with_lidar, without;  ///< valid when found
+  /// The rule munes had before the cues were weighed (the paper's detector
+  /// alone): elevator when a mean-squared-distance ride covers half of the
+  /// change or of the ride, stairs otherwise.
+  std::string msd_rule_kind;
   bool right_with_lidar() const {
     return found_with_lidar && to_string(with_lidar.kind) == true_kind;
   }
@@ -38,7 +42,7 @@ struct KindTrial {
 struct KindSummaryRow {
   std::string building, scenario;
   int runs = 0, transitions = 0, extra = 0;  ///< extra: found changes that match no true one
-  int right_with_lidar = 0, right_without = 0;
+  int right_with_lidar = 0, right_without = 0, right_msd_rule = 0;
 };
 
 struct TransitionKindsResult {
