@@ -123,7 +123,7 @@ int run_eval_baro_sim(const EvalBaroSimOptions& o);
 /// `munes eval kinds`: stairs or elevator on simulated runs, with the LiDAR's
 /// cues and with the barometer alone.
 struct EvalKindsOptions {
-  std::vector<std::string> buildings{"building1", "tower5", "campus"};
+  std::vector<std::string> buildings;  ///< empty: every preset
   std::vector<std::string> scenarios{"stairs", "elevator"};
   int seeds = 30;
   unsigned long long first_seed = 1;

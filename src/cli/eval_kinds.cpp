@@ -15,7 +15,7 @@ int run_eval_kinds(const EvalKindsOptions& o) {
     if (s != "stairs" && s != "elevator" && s != "tour")
       throw InputError("--scenarios takes stairs, elevator or tour, not '" + s + "'");
   eval::TransitionKindsOptions opt;
-  opt.buildings = o.buildings;
+  if (!o.buildings.empty()) opt.buildings = o.buildings;
   opt.scenarios = o.scenarios;
   opt.seeds = o.seeds;
   opt.first_seed = o.first_seed;

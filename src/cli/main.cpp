@@ -45,13 +45,11 @@ int main(int argc, char** argv) {
 
   // munes simulate
   SimulateOptions sim;
-  auto* simulate =
-      app.add_subcommand("simulate", "simulate a recording (ROS1 bag) with ground truth");
+  auto* simulate = app.add_subcommand("simulate", "simulate a recording (ROS1 bag) with ground truth");
   simulate->add_option("--scenario", sim.scenario, "stairs | elevator | same-floor | tour")
       ->capture_default_str();
   simulate->add_option("--route", sim.route, "YAML route (start and steps) instead of a scenario");
-  simulate
-      ->add_option("--building", sim.building, "preset (building1, tower5, campus) or YAML spec")
+  simulate->add_option("--building", sim.building, "preset (building1, tower5, campus) or YAML spec")
       ->capture_default_str();
   simulate->add_option("--seed", sim.seed, "random seed")->capture_default_str();
   simulate->add_option("--duration", sim.duration, "stretch or cut the run to this length [s]");
@@ -59,20 +57,17 @@ int main(int argc, char** argv) {
   simulate->add_flag("--clean", sim.clean, "barometer without drift, zone offsets or transients");
   simulate->add_option("--azimuth-step", sim.azimuth_step_deg, "LiDAR azimuth step [deg]")
       ->capture_default_str();
-  simulate->add_option("--lidar-rate", sim.lidar_rate_hz, "LiDAR rotation rate [Hz]")
-      ->capture_default_str();
+  simulate->add_option("--lidar-rate", sim.lidar_rate_hz, "LiDAR rotation rate [Hz]")->capture_default_str();
   simulate->add_option("--range-noise", sim.range_noise_m, "LiDAR range noise sigma [m]")
       ->capture_default_str();
-  simulate->add_option("--baro-rate", sim.baro_rate_hz, "barometer rate [Hz]")
-      ->capture_default_str();
+  simulate->add_option("--baro-rate", sim.baro_rate_hz, "barometer rate [Hz]")->capture_default_str();
   simulate->add_option("--baro-noise", sim.baro_noise_pa, "barometer white noise sigma [Pa]")
       ->capture_default_str();
   simulate->add_option("--mount", sim.mount, "LiDAR on the robot: x y z [m] roll pitch yaw [deg]")
       ->expected(6)
       ->delimiter(',');
-  simulate->add_option(
-      "--map-out", sim.map_out,
-      "also write a map folder (map.pcd, ground.pcd, ...) built at the true poses");
+  simulate->add_option("--map-out", sim.map_out,
+                       "also write a map folder (map.pcd, ground.pcd, ...) built at the true poses");
   simulate->add_flag("-q,--quiet", sim.quiet, "print nothing");
   simulate->callback([&] { code = run_simulate(sim); });
 
@@ -106,10 +101,9 @@ int main(int argc, char** argv) {
       baro_cmd->add_option("--bag", baro.bag, "ROS1 bag with sensor_msgs/FluidPressure");
   baro_csv->excludes(baro_bag);
   baro_cmd->add_option("--pressure-topic", baro.pressure_topic, "bag topic")->capture_default_str();
-  baro_cmd->add_option("--scan-topic", baro.scan_topic, "LiDAR topic for elevator-ride detection")
+  baro_cmd->add_option("--scan-topic", baro.scan_topic, "LiDAR topic for the stairs-or-elevator cues")
       ->capture_default_str();
-  baro_cmd->add_flag("--no-lidar", baro.no_lidar,
-                     "tell stairs from elevators by vertical speed only");
+  baro_cmd->add_flag("--no-lidar", baro.no_lidar, "tell stairs from elevators by vertical speed only");
   baro_cmd->add_option("--time-column", baro.time_column, "CSV column: seconds or ISO-8601")
       ->capture_default_str();
   baro_cmd->add_option("--pressure-column", baro.pressure_column, "CSV pressure column")
@@ -131,19 +125,17 @@ int main(int argc, char** argv) {
   EvalBaroSimOptions eval_baro;
   auto* baro_sim = eval->add_subcommand(
       "baro", "floor labels and transitions from the barometer on simulated scenarios");
-  baro_sim->add_option("--buildings", eval_baro.buildings, "building presets")
-      ->capture_default_str();
+  baro_sim->add_option("--buildings", eval_baro.buildings, "building presets")->capture_default_str();
   baro_sim->add_option("--scenarios", eval_baro.scenarios, "scenarios")->capture_default_str();
-  baro_sim->add_option("--seeds", eval_baro.seeds, "trials per scenario (seeds 1..N)")
-      ->capture_default_str();
+  baro_sim->add_option("--seeds", eval_baro.seeds, "trials per scenario (seeds 1..N)")->capture_default_str();
   baro_sim->add_flag("--clean", eval_baro.clean, "barometer without systematic effects");
   baro_sim->add_flag("--json", eval_baro.json, "print JSON");
   baro_sim->callback([&] { code = run_eval_baro_sim(eval_baro); });
   EvalKindsOptions eval_kinds;
   auto* kinds = eval->add_subcommand(
       "kinds", "stairs or elevator on simulated runs, with the LiDAR's cues and without");
-  kinds->add_option("--buildings", eval_kinds.buildings, "building presets or YAML specs")
-      ->capture_default_str();
+  kinds->add_option("--buildings", eval_kinds.buildings,
+                    "building presets or YAML specs (default: every preset)");
   kinds->add_option("--scenarios", eval_kinds.scenarios, "stairs, elevator, tour")
       ->capture_default_str();
   kinds->add_option("--seeds", eval_kinds.seeds, "runs per scenario")->capture_default_str();
@@ -185,8 +177,7 @@ int main(int argc, char** argv) {
     cmd->add_option("--svg", n.svg_dir, "write per-floor top views with the route to DIR");
   };
   PlanOptions plan;
-  auto* plan_cmd =
-      app.add_subcommand("plan", "fastest route between two places, by elevator or stairs");
+  auto* plan_cmd = app.add_subcommand("plan", "fastest route between two places, by elevator or stairs");
   add_navigation(plan_cmd, plan.nav);
   plan_cmd->add_option("--from", plan.from, "start F:x,y")->required();
   plan_cmd->add_option("--to", plan.to, "goal F:x,y")->required();

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "munes/baro/baro_pipeline.hpp"
+#include "munes/eval/transition_match.hpp"
 #include "munes/sim/simulate.hpp"
 
 namespace munes::eval {
@@ -75,18 +76,12 @@ Trial run_trial(const sim::BuildingSpec& spec, const sim::BuildingGeometry& geo,
     if (s.kind == "floor") continue;
     ++t.true_transitions;
     const double dz_true = spec.floor_z(s.to_floor) - spec.floor_z(s.from_floor);
-    for (size_t k = 0; k < r.track.transitions.size(); ++k) {
-      const auto& d = r.track.transitions[k];
-      const bool overlaps = d.t_start <= s.t_end + 5.0 && d.t_end >= s.t_start - 5.0;
-      if (used[k] || !overlaps || d.from_floor != s.from_floor || d.to_floor != s.to_floor)
-        continue;
-      used[k] = true;
-      ++t.matched;
-      const bool elevator = d.kind == baro::TransitionKind::kElevator;
-      if (elevator == (s.kind == "elevator")) ++t.kind_correct;
-      (s.kind == "stairs" ? t.dz_stairs : t.dz_elevator).push_back(std::abs(d.dz_m - dz_true));
-      break;
-    }
+    const baro::Transition* d = match_transition(r.track.transitions, used, s);
+    if (!d) continue;
+    ++t.matched;
+    const bool elevator = d->kind == baro::TransitionKind::kElevator;
+    if (elevator == (s.kind == "elevator")) ++t.kind_correct;
+    (s.kind == "stairs" ? t.dz_stairs : t.dz_elevator).push_back(std::abs(d->dz_m - dz_true));
   }
   t.detected = static_cast<int>(r.track.transitions.size());
   for (bool u : used) t.false_changes += u ? 0 : 1;

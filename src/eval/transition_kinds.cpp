@@ -8,6 +8,7 @@
 
 #include "munes/baro/baro_json.hpp"
 #include "munes/baro/baro_pipeline.hpp"
+#include "munes/eval/transition_match.hpp"
 #include "munes/sim/simulate.hpp"
 #include "munes/transit/enclosure.hpp"
 #include "munes/transit/scan_cues.hpp"
@@ -19,19 +20,6 @@ struct Run {
   std::vector<KindTrial> trials;
   int extra = 0;
 };
-
-// The found change that overlaps the true one (5 s of slack) between the same floors.
-const baro::Transition* match(const std::vector<baro::Transition>& found, std::vector<bool>& used,
-                              const sim::MotionSegment& s, double epoch) {
-  for (std::size_t k = 0; k < found.size(); ++k) {
-    const baro::Transition& d = found[k];
-    if (used[k] || d.from_floor != s.from_floor || d.to_floor != s.to_floor) continue;
-    if (d.t_start > epoch + s.t_end + 5.0 || d.t_end < epoch + s.t_start - 5.0) continue;
-    used[k] = true;
-    return &d;
-  }
-  return nullptr;
-}
 
 std::string msd_rule(const baro::Transition& t,
                      const std::vector<transit::EnclosedInterval>& rides) {
@@ -79,11 +67,11 @@ Run run_one(const sim::BuildingSpec& spec, const std::string& scenario, std::uin
     t.true_kind = s.kind;
     t.t_start_s = sim.epoch + s.t_start;
     t.t_end_s = sim.epoch + s.t_end;
-    if (const baro::Transition* d = match(with, used_with, s, sim.epoch)) {
+    if (const baro::Transition* d = match_transition(with, used_with, s, sim.epoch)) {
       t.found_with_lidar = true, t.with_lidar = *d;
       t.msd_rule_kind = msd_rule(*d, rides.intervals());
     }
-    if (const baro::Transition* d = match(without, used_without, s, sim.epoch))
+    if (const baro::Transition* d = match_transition(without, used_without, s, sim.epoch))
       t.found_without = true, t.without = *d;
     run.trials.push_back(t);
   }

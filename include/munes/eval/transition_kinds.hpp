@@ -8,11 +8,12 @@
 #include <vector>
 
 #include "munes/baro/transition.hpp"
+#include "munes/sim/building.hpp"
 
 namespace munes::eval {
 
 struct TransitionKindsOptions {
-  std::vector<std::string> buildings{"building1", "tower5", "campus"};  ///< presets or YAML specs
+  std::vector<std::string> buildings = sim::preset_names();  ///< presets or YAML specs
   std::vector<std::string> scenarios{"stairs", "elevator"};
   int seeds = 30;
   std::uint64_t first_seed = 1;

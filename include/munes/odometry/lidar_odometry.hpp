@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "munes/transit/enclosure.hpp"
 #include "munes/core/types.hpp"
 #include "munes/odometry/adaptive_threshold.hpp"
 #include "munes/odometry/ground_plane.hpp"
@@ -15,6 +14,7 @@
 #include "munes/odometry/preprocessing.hpp"
 #include "munes/odometry/registration.hpp"
 #include "munes/odometry/vertical_motion.hpp"
+#include "munes/transit/enclosure.hpp"
 
 namespace munes::odometry {
 
@@ -134,9 +134,10 @@ struct OdometryConfig {
   /// there too made no difference beyond chance).
   UprightSurfacesPrior upright{.level_weight = 3, .plumb_weight = 3};
   /// A closed lift car, detected as in the paper by the mean squared point
-  /// distance (include/munes/transit/enclosure.hpp), but tighter: the
-  /// paper's 2.5 m^2 with its 4 s minimum decides rides afterwards, while
-  /// holding the pose must start at once, and stair landings come down to
+  /// distance (include/munes/transit/enclosure.hpp), but tighter: whether a
+  /// floor change was a ride is decided afterwards from several cues
+  /// (transit/kind_classifier.hpp), while holding the pose must start at
+  /// once, and stair landings come down to
   /// 1.4 m^2 (a 1.6 x 1.4 m car is 0.7 m^2). Below `enter` until above
   /// `exit`, the LiDAR sees only the car, which moves with the robot, and
   /// the closing doors cover what the map holds of the corridor (tower5: an
