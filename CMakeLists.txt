@@ -34,6 +34,7 @@ file(GLOB_RECURSE MUNES_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/transit/*.cpp
      ${CMAKE_SOURCE_DIR}/src/graph/*.cpp
      ${CMAKE_SOURCE_DIR}/src/odometry/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/mapping/*.cpp
      ${CMAKE_SOURCE_DIR}/src/voxel/*.cpp
      ${CMAKE_SOURCE_DIR}/src/planning/*.cpp
      ${CMAKE_SOURCE_DIR}/src/eval/*.cpp

@@ -197,8 +197,8 @@ TEST_F(BaroCli, PhoneLogInHpaGivesStairsThenElevatorWithBothMethods) {
     EXPECT_EQ(t[1]["kind"], "elevator");
     EXPECT_EQ(t[0]["to_floor"], t[1]["from_floor"]);
     // Each change has its own span, and the floor between them lasts tens of seconds.
-    EXPECT_GT(t[0]["t_start"].get<double>(), 1500000000.0 + 20.0);
-    EXPECT_GT(t[1]["t_start"].get<double>() - t[0]["t_end"].get<double>(), 30.0);
+    EXPECT_GT(t[0]["t_start_s"].get<double>(), 1500000000.0 + 20.0);
+    EXPECT_GT(t[1]["t_start_s"].get<double>() - t[0]["t_end_s"].get<double>(), 30.0);
     EXPECT_NEAR(t[0]["dz_m"].get<double>() + t[1]["dz_m"].get<double>(), 18.0, 0.8);
   }
 }

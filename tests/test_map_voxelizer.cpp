@@ -54,7 +54,8 @@ const voxel::NavigationMap& tour_navigation() {
 
 std::string tour_folder() {
   static const std::string dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("munes_test_map_voxelizer_" + std::to_string(::getpid())) / "map";
+    const fs::path d = fs::temp_directory_path() /
+                       ("munes_test_map_voxelizer_" + std::to_string(::getpid())) / "map";
     io::write_map_folder(d.string(), tour_map());
     return d.string();
   }();
@@ -181,12 +182,13 @@ TEST(MapVoxelizer, PlanOnTheMapFolderMatchesTheBuildingSpec) {
 }
 
 TEST(MapVoxelizer, MissingOrMalformedFolderIsOneLineNamingTheFile) {
-  const fs::path bad = fs::temp_directory_path() / ("munes_test_map_voxelizer_" + std::to_string(::getpid())) / "bad";
+  const fs::path bad = fs::temp_directory_path() /
+                       ("munes_test_map_voxelizer_" + std::to_string(::getpid())) / "bad";
   fs::remove_all(bad);
   fs::create_directories(bad);
   for (const char* f : {"map.pcd", "ground.pcd", "trajectory.tum", "elevators.json", "floors.json"})
     fs::copy_file(fs::path(tour_folder()) / f, bad / f);
-  std::ofstream(bad / "transitions.json") << "[{\"t_start\": ";
+  std::ofstream(bad / "transitions.json") << "{\"transitions\": [{\"t_start_s\": ";
   const std::string route = " --from 1:30,8 --to 2:6.5,8";
   const auto malformed = test::run_cli("plan --map " + bad.string() + route);
   EXPECT_EQ(malformed.code, 2);
@@ -195,7 +197,8 @@ TEST(MapVoxelizer, MissingOrMalformedFolderIsOneLineNamingTheFile) {
   EXPECT_EQ(std::count(malformed.out.begin(), malformed.out.end(), '\n'), 1) << malformed.out;
 
   // A record without a field names its file too.
-  std::ofstream(bad / "transitions.json") << "[{\"t_start\": 1}]";
+  std::ofstream(bad / "transitions.json")
+      << R"({"format": "munes.transitions/1", "transitions": [{"t_start_s": 1}]})";
   const auto incomplete = test::run_cli("plan --map " + bad.string() + route);
   EXPECT_EQ(incomplete.code, 2);
   EXPECT_NE(incomplete.out.find((bad / "transitions.json").string()), std::string::npos)

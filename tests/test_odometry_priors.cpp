@@ -95,12 +95,17 @@ TEST(Enclosure, PoseIsHeldInAClosedCarAndTheMapRebuiltWhenItOpensAfterARide) {
     EXPECT_TRUE(step.enclosed) << i;
     EXPECT_EQ(step.pose.position, odometry.trajectory().front().position) << i;
   }
+  // The doors open: held while the scene changes, the map rebuilt once it is still.
   const Eigen::Isometry3d out = Eigen::Translation3d(6, 1.2, 0.75) * Eigen::Isometry3d::Identity();
   step = odometry.process(still_scan(corridor, out, 6.1));
+  EXPECT_TRUE(step.enclosed);
+  EXPECT_FALSE(step.map_restart);
+  EXPECT_EQ(step.pose.position, odometry.trajectory().front().position);
+  step = odometry.process(still_scan(corridor, out, 6.2));
   EXPECT_FALSE(step.enclosed);
   EXPECT_TRUE(step.map_restart);
   EXPECT_EQ(odometry.summary().map_restarts, 1u);
-  EXPECT_EQ(odometry.summary().enclosed, 61u);
+  EXPECT_EQ(odometry.summary().enclosed, 62u);
 }
 
 TEST(Enclosure, AShortStayKeepsTheMap) {

@@ -15,8 +15,8 @@ nlohmann::json transitions_json(const std::vector<Transition>& transitions) {
     nlohmann::json cues = nlohmann::json::object();
     for (const transit::KindCue& c : t.kind_cues)
       cues[c.name] = {{"value", c.value}, {"vote", c.vote}, {"weight", c.weight}};
-    j.push_back({{"t_start", t.t_start},
-                 {"t_end", t.t_end},
+    j.push_back({{"t_start_s", t.t_start},
+                 {"t_end_s", t.t_end},
                  {"t_motion_start_s", t.t_motion_start},
                  {"t_motion_end_s", t.t_motion_end},
                  {"from_floor", t.from_floor},

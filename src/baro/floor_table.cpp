@@ -118,7 +118,11 @@ FloorTable read_floor_table(const std::string& path) {
   } catch (const nlohmann::json::exception&) {
     throw InputError("floor table " + path + " is not valid JSON");
   }
-  if (!j.is_array()) throw InputError("floor table " + path + " must be a JSON array");
+  // A map folder's floors.json holds the array under "floors"; a hand-written
+  // table may be the bare array.
+  if (j.is_object() && j.contains("floors")) j = j["floors"];
+  if (!j.is_array())
+    throw InputError("floor table " + path + " must be a JSON array or an object with \"floors\"");
   std::vector<FloorEntry> floors;
   std::set<int> seen;
   for (const auto& item : j) {

@@ -144,6 +144,41 @@ struct OdometryOptions {
 };
 int run_odometry(const OdometryOptions& o);
 
+/// `munes map`: the multifloor map folder of a bag.
+struct MapOptions {
+  std::string bag;
+  std::string out;
+  std::string scan_topic = "/velodyne_points";
+  std::string pressure_topic = "/pressure";
+  bool no_pressure = false;
+  bool force = false;
+  bool quiet = false;
+};
+int run_map(const MapOptions& o);
+
+/// `munes eval paper`: the paper's tables beside munes' figures.
+struct EvalPaperOptions {
+  int table = 0;  ///< 0: every table implemented
+  int trials = 10;
+  double azimuth_step_deg = 0.2;
+  bool json = false;
+  bool quiet = false;
+};
+int run_eval_paper(const EvalPaperOptions& o);
+
+/// `munes eval map`: maps of simulated runs against their ground truth.
+struct EvalMapOptions {
+  std::vector<std::string> buildings{"building1", "tower5", "campus"};
+  std::vector<std::string> scenarios{"tour"};
+  int seeds = 3;
+  unsigned long long first_seed = 1;
+  double azimuth_step_deg = 0.2;
+  std::vector<double> mount{0, 0, 0.75, 0, 0, 0};
+  bool json = false;
+  bool quiet = false;
+};
+int run_eval_map(const EvalMapOptions& o);
+
 /// `munes eval odometry`: simulate, run the odometry without the barometer,
 /// print mean and worst per building x scenario.
 struct EvalOdometryOptions {

@@ -189,6 +189,32 @@ int main(int argc, char** argv) {
   tour_cmd->add_option("--order", tour.order, "optimal | fixed")->capture_default_str();
   tour_cmd->add_flag("--return", tour.return_to_start, "return to the first stop");
   tour_cmd->callback([&] { code = run_tour(tour); });
+  EvalPaperOptions eval_paper;
+  auto* epaper = eval->add_subcommand("paper", "the paper's tables beside munes' figures");
+  epaper->add_option("--table", eval_paper.table, "1 (Table 1); none: every table");
+  epaper->add_option("--trials", eval_paper.trials, "trials per case")->capture_default_str();
+  epaper->add_option("--azimuth-step", eval_paper.azimuth_step_deg, "LiDAR azimuth step [deg]")
+      ->capture_default_str();
+  epaper->add_flag("--json", eval_paper.json, "print JSON");
+  epaper->add_flag("-q,--quiet", eval_paper.quiet, "no progress lines");
+  epaper->callback([&] { code = run_eval_paper(eval_paper); });
+
+  EvalMapOptions eval_map;
+  auto* emap = eval->add_subcommand("map", "map simulated runs and compare with the ground truth");
+  emap->add_option("--buildings", eval_map.buildings, "presets or YAML specs")->capture_default_str();
+  emap->add_option("--scenarios", eval_map.scenarios, "stairs elevator same-floor tour")
+      ->capture_default_str();
+  emap->add_option("--seeds", eval_map.seeds, "runs per building and scenario")->capture_default_str();
+  emap->add_option("--first-seed", eval_map.first_seed, "seed of the first run")->capture_default_str();
+  emap->add_option("--azimuth-step", eval_map.azimuth_step_deg, "LiDAR azimuth step [deg]")
+      ->capture_default_str();
+  emap->add_option("--mount", eval_map.mount, "sensor pose on the robot: x y z [m] roll pitch yaw [deg]")
+      ->expected(6)
+      ->delimiter(',');
+  emap->add_flag("--json", eval_map.json, "print JSON (every run)");
+  emap->add_flag("-q,--quiet", eval_map.quiet, "no progress lines");
+  emap->callback([&] { code = run_eval_map(eval_map); });
+
   EvalOdometryOptions eval_odom;
   auto* eodom = eval->add_subcommand(
       "odometry", "simulate runs and evaluate the LiDAR odometry (RPE, stairs, elevator)");
@@ -206,6 +232,20 @@ int main(int argc, char** argv) {
   eodom->add_flag("--json", eval_odom.json, "print JSON (every run and the summary)");
   eodom->add_flag("-q,--quiet", eval_odom.quiet, "no progress lines");
   eodom->callback([&] { code = run_eval_odometry(eval_odom); });
+
+  // munes map
+  MapOptions map;
+  auto* map_cmd = app.add_subcommand("map", "the multifloor map of a bag (LiDAR and barometer)");
+  map_cmd->add_option("--bag", map.bag, "ROS1 bag with PointCloud2 scans and FluidPressure")
+      ->required();
+  map_cmd->add_option("--out", map.out, "output map folder")->required();
+  map_cmd->add_option("--scan-topic", map.scan_topic, "PointCloud2 topic")->capture_default_str();
+  map_cmd->add_option("--pressure-topic", map.pressure_topic, "FluidPressure topic")
+      ->capture_default_str();
+  map_cmd->add_flag("--no-pressure", map.no_pressure, "ignore the barometer (LiDAR only)");
+  map_cmd->add_flag("--force", map.force, "write into an existing, non-empty folder");
+  map_cmd->add_flag("-q,--quiet", map.quiet, "print only warnings and errors");
+  map_cmd->callback([&] { code = run_map(map); });
 
   // munes odometry
   OdometryOptions odom;

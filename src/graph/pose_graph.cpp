@@ -127,10 +127,10 @@ void PoseGraph::add_prior(std::size_t i, const Eigen::Isometry3d& pose,
 }
 
 void PoseGraph::add_on_floor(std::size_t i, std::size_t floor, double sensor_height_m,
-                             double sigma_m) {
+                             double sigma_m, bool robust) {
   check_node(i), check_sigma(sigma_m);
   if (floor >= floors_.size()) throw std::out_of_range("pose graph: no floor variable");
-  on_floor_.push_back({i, floor, sensor_height_m, sigma_m});
+  on_floor_.push_back({i, floor, sensor_height_m, sigma_m, robust});
   ++counts_.on_floor;
 }
 
@@ -169,7 +169,7 @@ OptimizeReport PoseGraph::optimize(int max_iterations) {
   for (const OnFloor& o : on_floor_)
     problem.AddResidualBlock(
         new ceres::AutoDiffCostFunction<OnFloorError, 1, 3, 1>(new OnFloorError{o.height, o.sigma}),
-        nullptr, nodes_[o.i].t, &floors_[o.floor]);
+        o.robust ? new ceres::HuberLoss(2.0) : nullptr, nodes_[o.i].t, &floors_[o.floor]);
   for (const Difference& d : differences_)
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DifferenceError, 1, 3, 3>(
                                  new DifferenceError{d.dz, d.sigma}),

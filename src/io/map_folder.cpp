@@ -69,6 +69,31 @@ json read_json(const std::string& path) {
   }
 }
 
+json rides_json(const std::vector<MapRide>& rides) {
+  json out = json::array();
+  for (const MapRide& r : rides)
+    out.push_back({{"t_start_s", r.t_start},
+                   {"t_end_s", r.t_end},
+                   {"from_floor", r.from_floor},
+                   {"to_floor", r.to_floor}});
+  return out;
+}
+
+// A file's records: the array under `key` of an object whose `format` is `format`.
+json records_of(const json& file, const std::string& key, const std::string& format) {
+  if (!file.is_object() || !file.contains(key) || !file.at(key).is_array())
+    throw InputError("is not a " + format + " file (no \"" + key + "\" array)");
+  if (file.value("format", std::string()) != format)
+    throw InputError("has format '" + file.value("format", std::string("none")) + "', expected '" +
+                     format + "'");
+  return file.at(key);
+}
+
+constexpr const char* kTransitionsFormat = "munes.transitions/1";
+constexpr const char* kElevatorsFormat = "munes.elevators/1";
+constexpr const char* kStairsFormat = "munes.stairs/1";
+constexpr const char* kFloorsFormat = "munes.floors/1";
+
 }  // namespace
 
 void write_map_folder(const std::string& dir, const MapFolder& m) {
@@ -76,27 +101,52 @@ void write_map_folder(const std::string& dir, const MapFolder& m) {
   write_points(dir + "/map.pcd", m.map);
   write_points(dir + "/ground.pcd", m.ground);
   write_tum(dir + "/trajectory.tum", m.trajectory);
+  if (!m.keyframes.empty()) write_tum(dir + "/keyframes.tum", m.keyframes);
   json tr = json::array();
   for (const auto& t : m.transitions)
-    tr.push_back({{"t_start", t.t_start},
-                  {"t_end", t.t_end},
+    tr.push_back({{"t_start_s", t.t_start},
+                  {"t_end_s", t.t_end},
                   {"from_floor", t.from_floor},
                   {"to_floor", t.to_floor},
                   {"dz_m", t.dz_m},
                   {"kind", t.kind}});
-  write_json(dir + "/transitions.json", tr);
+  write_json(dir + "/transitions.json", {{"format", kTransitionsFormat}, {"transitions", tr}});
   json el = json::array();
   for (const auto& e : m.elevators)
     el.push_back({{"id", e.id},
-                  {"x", e.x},
-                  {"y", e.y},
-                  {"z_min", e.z_min},
-                  {"z_max", e.z_max},
-                  {"floors_served", e.floors_served}});
-  write_json(dir + "/elevators.json", el);
+                  {"x_m", e.x},
+                  {"y_m", e.y},
+                  {"yaw_deg", e.yaw_deg},
+                  {"width_m", e.width_m},
+                  {"depth_m", e.depth_m},
+                  {"z_min_m", e.z_min},
+                  {"z_max_m", e.z_max},
+                  {"floors_served", e.floors_served},
+                  {"floor_ground_z_m", e.floor_z},
+                  {"rides", rides_json(e.rides)}});
+  write_json(dir + "/elevators.json",
+             {{"format", kElevatorsFormat}, {"frame", "map"}, {"elevators", el}});
+  json st = json::array();
+  for (const auto& s : m.stairs)
+    st.push_back({{"id", s.id},
+                  {"x_min_m", s.x_min},
+                  {"y_min_m", s.y_min},
+                  {"x_max_m", s.x_max},
+                  {"y_max_m", s.y_max},
+                  {"from_floor", s.from_floor},
+                  {"to_floor", s.to_floor},
+                  {"t_start_s", s.t_start},
+                  {"t_end_s", s.t_end}});
+  write_json(dir + "/stairs.json", {{"format", kStairsFormat}, {"frame", "map"}, {"stairs", st}});
   json fl = json::array();
-  for (const auto& f : m.floors) fl.push_back({{"index", f.index}, {"altitude_m", f.altitude_m}});
-  write_json(dir + "/floors.json", fl);
+  for (const auto& f : m.floors)
+    fl.push_back({{"index", f.index},
+                  {"altitude_m", f.altitude_m},
+                  {"ground_z_m", f.ground_z_m},
+                  {"keyframes", f.keyframes},
+                  {"tilt_deg", f.tilt_deg}});
+  write_json(dir + "/floors.json", {{"format", kFloorsFormat}, {"floors", fl}});
+  if (!m.summary_json.empty()) write_file_atomically(dir + "/summary.json", m.summary_json);
 }
 
 MapFolder read_map_folder(const std::string& dir) {
@@ -106,31 +156,60 @@ MapFolder read_map_folder(const std::string& dir) {
   m.map = read_points(dir + "/map.pcd");
   m.ground = read_points(dir + "/ground.pcd");
   if (fs::exists(dir + "/trajectory.tum")) m.trajectory = read_tum(dir + "/trajectory.tum").poses();
+  if (fs::exists(dir + "/keyframes.tum")) m.keyframes = read_tum(dir + "/keyframes.tum").poses();
   // Each file's records are checked on their own, so the message names the file.
-  auto records = [&](const std::string& name, auto&& take) {
+  auto records = [&](const std::string& name, const std::string& key, const std::string& format,
+                     auto&& take) {
     const std::string path = dir + "/" + name;
     try {
-      for (const auto& r : read_json(path)) take(r);
+      for (const auto& r : records_of(read_json(path), key, format)) take(r);
     } catch (const json::exception& e) {
       throw InputError("map folder: '" + path +
                        "': a record lacks a field or has the wrong type (" + std::string(e.what()) +
                        ")");
+    } catch (const InputError& e) {
+      throw InputError("map folder: '" + path + "' " + e.what());
     }
   };
-  records("transitions.json", [&](const json& t) {
-    m.transitions.push_back({t.at("t_start").get<double>(), t.at("t_end").get<double>(),
+  records("transitions.json", "transitions", kTransitionsFormat, [&](const json& t) {
+    m.transitions.push_back({t.at("t_start_s").get<double>(), t.at("t_end_s").get<double>(),
                              t.at("from_floor").get<int>(), t.at("to_floor").get<int>(),
                              t.at("dz_m").get<double>(), t.at("kind").get<std::string>()});
   });
-  records("elevators.json", [&](const json& e) {
-    m.elevators.push_back({e.at("id").get<std::string>(), e.at("x").get<double>(),
-                           e.at("y").get<double>(), e.at("z_min").get<double>(),
-                           e.at("z_max").get<double>(),
-                           e.at("floors_served").get<std::vector<int>>()});
+  records("elevators.json", "elevators", kElevatorsFormat, [&](const json& e) {
+    MapElevator el;
+    el.id = e.at("id").get<std::string>();
+    el.x = e.at("x_m").get<double>();
+    el.y = e.at("y_m").get<double>();
+    el.z_min = e.at("z_min_m").get<double>();
+    el.z_max = e.at("z_max_m").get<double>();
+    el.floors_served = e.at("floors_served").get<std::vector<int>>();
+    el.floor_z = e.value("floor_ground_z_m", std::vector<double>());
+    el.width_m = e.value("width_m", 0.0);
+    el.depth_m = e.value("depth_m", 0.0);
+    el.yaw_deg = e.value("yaw_deg", 0.0);
+    for (const json& r : e.value("rides", json::array()))
+      el.rides.push_back({r.at("t_start_s").get<double>(), r.at("t_end_s").get<double>(),
+                          r.at("from_floor").get<int>(), r.at("to_floor").get<int>()});
+    m.elevators.push_back(std::move(el));
   });
+  if (fs::exists(dir + "/stairs.json"))
+    records("stairs.json", "stairs", kStairsFormat, [&](const json& s) {
+      m.stairs.push_back({s.at("id").get<std::string>(), s.at("x_min_m").get<double>(),
+                          s.at("y_min_m").get<double>(), s.at("x_max_m").get<double>(),
+                          s.at("y_max_m").get<double>(), s.at("from_floor").get<int>(),
+                          s.at("to_floor").get<int>(), s.at("t_start_s").get<double>(),
+                          s.at("t_end_s").get<double>()});
+    });
   if (fs::exists(dir + "/floors.json"))
-    records("floors.json", [&](const json& f) {
-      m.floors.push_back({f.at("index").get<int>(), f.at("altitude_m").get<double>()});
+    records("floors.json", "floors", kFloorsFormat, [&](const json& f) {
+      MapFloor floor;
+      floor.index = f.at("index").get<int>();
+      floor.altitude_m = f.at("altitude_m").get<double>();
+      floor.ground_z_m = f.value("ground_z_m", 0.0);
+      floor.keyframes = f.value("keyframes", std::size_t{0});
+      floor.tilt_deg = f.value("tilt_deg", 0.0);
+      m.floors.push_back(floor);
     });
   return m;
 }

@@ -128,11 +128,24 @@ void LidarOdometry::update_enclosure(const Scan& scan, OdometryStep* step) {
     enclosed_ = enclosed_ ? msd <= config_.enclosure.exit_threshold_m2
                           : msd < config_.enclosure.enter_threshold_m2;
   if (enclosed_ && !was) enclosed_since_ = scan.stamp;
-  if (was && !enclosed_ && scan.stamp - enclosed_since_ >= config_.enclosure.min_duration_s) {
-    map_.clear();
-    step->map_restart = true;
-    ++summary_.map_restarts;
+  const bool ride_long = scan.stamp - enclosed_since_ >= config_.enclosure.min_duration_s;
+  if (was && !enclosed_ && ride_long) {
+    // The doors are opening: held until the scene stops changing (they are
+    // open, and the robot waits for them), so that the new map does not
+    // begin from a scan of moving door panels.
+    if (door_opening_since_ < 0) door_opening_since_ = scan.stamp;
+    const bool settled = !std::isnan(msd) && !std::isnan(last_msd_) &&
+                         std::abs(msd - last_msd_) <= config_.door_settled_fraction * msd;
+    if (!settled && scan.stamp - door_opening_since_ < config_.max_door_opening_s) {
+      enclosed_ = true;
+    } else {
+      map_.clear();
+      step->map_restart = true;
+      ++summary_.map_restarts;
+      door_opening_since_ = -1;
+    }
   }
+  if (!std::isnan(msd)) last_msd_ = msd;
   step->enclosed = enclosed_;
   if (enclosed_) ++summary_.enclosed;
 }

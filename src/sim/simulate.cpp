@@ -109,8 +109,8 @@ std::string segments_json(const BuildingSpec& spec, const SimulationConfig& cfg,
   for (const MotionSegment& s : res.motion.segments) {
     json o;
     o["kind"] = s.kind;
-    o["t_start"] = res.epoch + s.t_start;
-    o["t_end"] = res.epoch + s.t_end;
+    o["t_start_s"] = res.epoch + s.t_start;
+    o["t_end_s"] = res.epoch + s.t_end;
     if (s.kind == "floor") {
       o["floor"] = s.floor;
       o["altitude_m"] = spec.floor_z(s.floor);

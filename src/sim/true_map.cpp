@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "munes/core/voxel_key.hpp"
+
 namespace munes::sim {
 
 TrueMapBuilder::TrueMapBuilder(const BuildingSpec& spec, const SimulationConfig& sim,
@@ -15,12 +17,7 @@ int TrueMapBuilder::floor_of(double base_z) const {
 }
 
 void TrueMapBuilder::insert(Cloud& cloud, const io::MapPoint& p) {
-  auto key = [&](float v) {
-    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / cfg_.voxel_m)) +
-                                      (1 << 20)) &
-           0x1FFFFF;
-  };
-  const std::uint64_t k = key(p.x) | (key(p.y) << 21) | (key(p.z) << 42);
+  const std::uint64_t k = voxel_key(p.x, p.y, p.z, cfg_.voxel_m);
   cloud.voxels.try_emplace(k, p);
 }
 
@@ -60,27 +57,59 @@ io::MapFolder TrueMapBuilder::finish(const SimulationResult& run) const {
   std::sort(out.map.begin(), out.map.end(), by_position);  // deterministic files
   std::sort(out.ground.begin(), out.ground.end(), by_position);
   out.trajectory = keyframes_;
+  out.keyframes = keyframes_;
   for (const MotionSegment& s : run.motion.segments) {
     if (s.kind == "floor") continue;
     out.transitions.push_back({run.epoch + s.t_start, run.epoch + s.t_end, s.from_floor, s.to_floor,
                                spec_.floor_z(s.to_floor) - spec_.floor_z(s.from_floor), s.kind});
   }
-  // Elevators the robot rode, as a map of the recording would know them.
+  // Elevators the robot rode and stairs it walked, as a map of the recording would know them.
   const BuildingGeometry geo = build_geometry(spec_);
   for (const ElevatorLayout& e : geo.elevators) {
-    const bool ridden = std::any_of(run.motion.segments.begin(), run.motion.segments.end(),
-                                    [&](const MotionSegment& s) { return s.via == e.spec->name; });
-    if (!ridden) continue;
+    io::MapElevator el;
+    for (const MotionSegment& s : run.motion.segments)
+      if (s.kind == "elevator" && s.via == e.spec->name)
+        el.rides.push_back({run.epoch + s.t_start, run.epoch + s.t_end, s.from_floor, s.to_floor});
+    if (el.rides.empty()) continue;
     const Eigen::Vector2d c = e.car.center();
-    out.elevators.push_back({e.spec->name, c.x(), c.y(), spec_.floor_z(e.floors.front()),
-                             spec_.floor_z(e.floors.back()), e.floors});
+    el.id = e.spec->name;
+    el.x = c.x(), el.y = c.y();
+    el.z_min = spec_.floor_z(e.floors.front());
+    el.z_max = spec_.floor_z(e.floors.back());
+    el.floors_served = e.floors;
+    for (int f : e.floors) el.floor_z.push_back(spec_.floor_z(f));
+    el.width_m = e.car.width();
+    el.depth_m = e.car.depth();
+    out.elevators.push_back(std::move(el));
+  }
+  for (const MotionSegment& s : run.motion.segments) {
+    if (s.kind != "stairs") continue;
+    io::MapStairs st;
+    st.id = s.via.empty() ? "S" + std::to_string(out.stairs.size()) : s.via;
+    st.from_floor = s.from_floor, st.to_floor = s.to_floor;
+    st.t_start = run.epoch + s.t_start, st.t_end = run.epoch + s.t_end;
+    st.x_min = st.y_min = 1e300, st.x_max = st.y_max = -1e300;
+    for (const StampedPose& p : run.motion.base.poses())
+      if (p.stamp >= s.t_start && p.stamp <= s.t_end) {
+        st.x_min = std::min(st.x_min, p.position.x()),
+        st.x_max = std::max(st.x_max, p.position.x());
+        st.y_min = std::min(st.y_min, p.position.y()),
+        st.y_max = std::max(st.y_max, p.position.y());
+      }
+    if (st.x_min <= st.x_max) out.stairs.push_back(st);
   }
   const int start =
       run.motion.segments.empty() ? spec_.lowest_floor : run.motion.segments.front().floor;
   std::vector<int> visited = run.floors_visited;
   std::sort(visited.begin(), visited.end());
   visited.erase(std::unique(visited.begin(), visited.end()), visited.end());
-  for (int f : visited) out.floors.push_back({f, spec_.floor_z(f) - spec_.floor_z(start)});
+  for (int f : visited) {
+    const std::size_t n = static_cast<std::size_t>(
+        std::count_if(keyframes_.begin(), keyframes_.end(), [&](const StampedPose& k) {
+          return floor_of(k.position.z() - sim_.mount.translation().z()) == f;
+        }));
+    out.floors.push_back({f, spec_.floor_z(f) - spec_.floor_z(start), spec_.floor_z(f), n, 0.0});
+  }
   return out;
 }
 

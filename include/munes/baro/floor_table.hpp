@@ -1,6 +1,7 @@
 #pragma once
 // The building's floors and their altitudes relative to the start floor, as
-// in the floors.json written by mapping: [{"index": 0, "altitude_m": 0.0}, ...].
+// in the floors.json of a map folder ({"floors": [{"index": 0, "altitude_m": 0.0}, ...]})
+// or as a bare array.
 #include <optional>
 #include <string>
 #include <vector>

@@ -44,8 +44,10 @@ class PoseGraph {
   void add_relative(std::size_t i, std::size_t j, const Eigen::Isometry3d& T_ij,
                     const Matrix6d& information);
   void add_prior(std::size_t i, const Eigen::Isometry3d& pose, const Matrix6d& information);
-  /// Node i's sensor stands `sensor_height_m` above floor `floor`'s ground.
-  void add_on_floor(std::size_t i, std::size_t floor, double sensor_height_m, double sigma_m);
+  /// Node i's sensor stands `sensor_height_m` above floor `floor`'s ground;
+  /// `robust`: Huber beyond 2 sigma (a keyframe wrongly taken to be on it).
+  void add_on_floor(std::size_t i, std::size_t floor, double sensor_height_m, double sigma_m,
+                    bool robust = false);
   /// z_j - z_i = dz_m.
   void add_altitude_difference(std::size_t i, std::size_t j, double dz_m, double sigma_m);
   void add_altitude(std::size_t i, double z_m, double sigma_m);
@@ -80,6 +82,7 @@ class PoseGraph {
   struct OnFloor {
     std::size_t i = 0, floor = 0;
     double height = 0, sigma = 0;
+    bool robust = false;
   };
   struct Difference {
     std::size_t i = 0, j = 0;

@@ -1,13 +1,19 @@
 #pragma once
 // The map folder: what a multifloor map is on disk, read by the voxelizer
-// and the planner. Written by `munes simulate --map-out` (true poses) and by
-// the mapping pipeline.
+// and the planner. Written by `munes map` (the mapping pipeline) and by
+// `munes simulate --map-out` (true poses). Frame of every pose and point:
+// `map`, z up, the start keyframe's floor at the origin's level as mapped.
 //
 //   map.pcd, ground.pcd   fields x y z intensity ring floor (binary PCD)
-//   trajectory.tum        keyframe poses
-//   transitions.json      [{t_start, t_end, from_floor, to_floor, dz_m, kind}]
-//   elevators.json        [{id, x, y, z_min, z_max, floors_served}]
-//   floors.json           [{index, altitude_m}], altitudes relative to the start floor
+//   trajectory.tum        every scan's sensor pose (the simulator: keyframes)
+//   keyframes.tum         the keyframes' sensor poses
+//   transitions.json      {format, transitions: [{t_start_s, t_end_s, from_floor, to_floor, dz_m,
+//   kind}]} elevators.json        {format, frame, elevators: [{id, x_m, y_m, ..., floors_served,
+//   rides}]} stairs.json           {format, frame, stairs: [{id, x_min_m, ..., floors, t_start_s,
+//   t_end_s}]} floors.json           {format, floors: [{index, altitude_m, ground_z_m, keyframes,
+//   tilt_deg}]},
+//                         altitude_m relative to the start floor (what `munes baro --floors` reads)
+//   summary.json          counts, timings, warnings (written by `munes map`)
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -23,30 +29,53 @@ struct MapPoint {
 };
 
 struct MapTransition {
-  double t_start = 0, t_end = 0;
+  double t_start = 0, t_end = 0;  ///< [s]
   int from_floor = 0, to_floor = 0;
   double dz_m = 0;
   std::string kind;  ///< stairs | elevator
 };
 
+struct MapRide {
+  double t_start = 0, t_end = 0;  ///< [s]
+  int from_floor = 0, to_floor = 0;
+};
+
 struct MapElevator {
   std::string id;
-  double x = 0, y = 0, z_min = 0, z_max = 0;
+  double x = 0, y = 0;          ///< car centre [m]
+  double z_min = 0, z_max = 0;  ///< ground of the lowest and highest floor served [m]
   std::vector<int> floors_served;
+  std::vector<double> floor_z;  ///< ground z of each floor served [m]
+  /// The car's footprint: width along the yaw direction, depth across [m]; 0 unknown.
+  double width_m = 0, depth_m = 0, yaw_deg = 0;
+  std::vector<MapRide> rides;
+};
+
+struct MapStairs {
+  std::string id;
+  double x_min = 0, y_min = 0, x_max = 0, y_max = 0;  ///< footprint of the walked flights [m]
+  int from_floor = 0, to_floor = 0;
+  double t_start = 0, t_end = 0;  ///< [s] of the transition that walked them
 };
 
 struct MapFloor {
   int index = 0;
-  double altitude_m = 0;
+  double altitude_m = 0;  ///< relative to the start floor
+  double ground_z_m = 0;  ///< ground level in the map frame [m]
+  std::size_t keyframes = 0;
+  double tilt_deg = 0;  ///< of the floor's ground plane against the map's z
 };
 
 struct MapFolder {
   std::vector<MapPoint> map;
   std::vector<MapPoint> ground;
   std::vector<StampedPose> trajectory;
+  std::vector<StampedPose> keyframes;  ///< empty: keyframes.tum is not written
   std::vector<MapTransition> transitions;
   std::vector<MapElevator> elevators;
+  std::vector<MapStairs> stairs;
   std::vector<MapFloor> floors;
+  std::string summary_json;  ///< empty: summary.json is not written
 };
 
 /// Writes every file atomically; creates the folder.

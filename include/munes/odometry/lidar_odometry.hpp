@@ -3,7 +3,9 @@
 // deskew with the constant-velocity motion, downsample, predict, register to
 // the local map, update the map, maybe make a keyframe.
 #include <functional>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "munes/core/types.hpp"
@@ -145,8 +147,15 @@ struct OdometryConfig {
   /// alone. When the doors open after `min_duration_s` or more, the
   /// corridor may be another floor's, which matched to the old floor's map
   /// pulls the pose: the map is rebuilt from the new scans, the pose kept
-  /// (the barometer supplies the height change).
+  /// (the barometer supplies the height change). It is rebuilt once the
+  /// doors have opened: the pose stays held until the mean squared distance
+  /// changes by at most `door_settled_fraction` from one scan to the next,
+  /// or for `max_door_opening_s` at most. Restarting from the first scan of
+  /// half-open doors cost building1's elevator run 3.5 deg of heading: the
+  /// next scans matched the moving panels.
   bool hold_in_enclosure = true;
+  double door_settled_fraction = 0.02;
+  double max_door_opening_s = 3.0;
   transit::EnclosureConfig enclosure{1.0, 2.5, 4.0};
   bool keep_keyframes = true;  ///< store keyframes (with their scans) in memory
 };
@@ -212,6 +221,12 @@ class LidarOdometry {
   /// One pose per accepted scan.
   const std::vector<StampedPose>& trajectory() const { return trajectory_; }
   const std::vector<Keyframe>& keyframes() const { return keyframes_; }
+  /// Hands over the stored keyframes (a mapper takes each as it comes, so
+  /// the full-resolution scans need not pile up).
+  std::vector<Keyframe> take_keyframes() { return std::exchange(keyframes_, {}); }
+  /// Height of the sensor above the floor under the first scan [m]; 0 when
+  /// no floor was seen there.
+  double sensor_height() const { return pivot_height_; }
   const OdometrySummary& summary() const { return summary_; }
   const LocalMap& local_map() const { return map_; }
   const OdometryConfig& config() const { return config_; }
@@ -283,6 +298,8 @@ class LidarOdometry {
   bool enclosed_ = false;
   double last_inlier_share_ = 0;  ///< matched points / source points, last scan
   double enclosed_since_ = 0;
+  double door_opening_since_ = -1;  ///< [s] the doors began to open; -1 otherwise
+  double last_msd_ = std::numeric_limits<double>::quiet_NaN();
   Eigen::Isometry3d last_keyframe_pose_ = Eigen::Isometry3d::Identity();
 };
 

@@ -1,0 +1,50 @@
+#pragma once
+// From a run's records to its pose graph: which keyframes stand on which
+// floor, the odometry between keyframes weighted by what the scans
+// constrained, and the barometer's knowledge as altitude factors.
+#include <map>
+#include <vector>
+
+#include "munes/baro/floor_tracker.hpp"
+#include "munes/graph/pose_graph.hpp"
+#include "munes/mapping/keyframe_store.hpp"
+#include "munes/mapping/mapper.hpp"
+
+namespace munes::mapping {
+
+/// Where a keyframe is: on floor `floor`'s plateau, or within a transition
+/// (then `floor` is the floor it left).
+struct KeyframePlace {
+  int floor = 0;
+  bool on_floor = true;
+  int transition = -1;  ///< index into the track's transitions, or -1
+};
+
+/// Floor plateaus lie between transitions: before the first, the track's
+/// start floor; after transition i, its to_floor. A keyframe within
+/// `guard_s` of a transition's [t_start, t_end] is not on a floor.
+std::vector<KeyframePlace> place_keyframes(const std::vector<KeyframeRecord>& keyframes,
+                                           const baro::FloorTrack& track, double guard_s);
+
+/// The 6x6 information (rotation, translation; in keyframe `from`'s frame)
+/// of the odometry between keyframes `from` and `to`: the mean of their
+/// scans' translation information, each direction's share I / (I + floor),
+/// and no z where the LiDAR was blind (an enclosed scan, or a ride of the
+/// track overlapping the interval).
+graph::Matrix6d odometry_information(const std::vector<ScanRecord>& scans,
+                                     const KeyframeRecord& from, const KeyframeRecord& to,
+                                     bool blind_z, const GraphConfig& config);
+
+struct BuiltGraph {
+  graph::PoseGraph graph;
+  std::map<int, std::size_t> floor_variable;  ///< floor label -> graph floor index
+};
+
+/// Nodes, odometry, the prior, the floors' flatness, and (with
+/// `use_pressure`) each ride's dz once between the keyframes either side.
+BuiltGraph build_graph(const std::vector<KeyframeRecord>& keyframes,
+                       const std::vector<ScanRecord>& scans, const baro::FloorTrack& track,
+                       const std::vector<KeyframePlace>& places, double sensor_height_m,
+                       bool use_pressure, const GraphConfig& config);
+
+}  // namespace munes::mapping

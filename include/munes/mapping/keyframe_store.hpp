@@ -1,0 +1,54 @@
+#pragma once
+// What the mapper keeps of a run while it is read: a compact record per scan
+// (its odometry pose and how well it was registered) and per keyframe (its
+// cloud, downsampled so that an hour of recording fits in memory).
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+#include "munes/core/types.hpp"
+
+namespace munes::mapping {
+
+/// A keyframe point in the sensor frame at the keyframe's stamp.
+struct LocalPoint {
+  float x = 0, y = 0, z = 0, intensity = 0;
+  std::uint16_t ring = 0;
+};
+
+/// The car's walls as one enclosed scan saw them, in the sensor's horizontal
+/// frame: a rectangle (centre, yaw of its width axis, width, depth).
+struct CarFootprint {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double yaw = 0;  ///< [rad]
+  double width_m = 0, depth_m = 0;
+};
+
+struct ScanRecord {
+  double stamp = 0;                                            ///< header stamp [s]
+  Eigen::Isometry3d odometry = Eigen::Isometry3d::Identity();  ///< sensor, odometry frame
+  /// Normalised translation information of the registration, world frame
+  /// (odometry::OdometryStep::translation_information).
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  bool enclosed = false;  ///< inside a closed car: the odometry held the pose
+  bool failed = false;    ///< the pose is the motion prediction only
+  bool has_footprint = false;
+  CarFootprint footprint;  ///< when enclosed and the walls were seen all round
+};
+
+struct KeyframeRecord {
+  double stamp = 0;  ///< mid-sweep stamp of the points [s]
+  Eigen::Isometry3d odometry = Eigen::Isometry3d::Identity();
+  std::size_t scan = 0;  ///< index of its scan in the records
+  std::vector<LocalPoint> points;
+};
+
+/// One point per `voxel_m` cube (the first), in the scan's order.
+std::vector<LocalPoint> downsample(const Scan& scan, double voxel_m);
+
+/// The smallest rectangle holding the 2nd to 98th percentiles of the
+/// horizontal returns within `max_range_m` and 1 m of the sensor's height
+/// (a closed car's walls), over yaws in 1 deg steps; none with too few returns.
+bool car_footprint(const Scan& scan, double max_range_m, CarFootprint* out);
+
+}  // namespace munes::mapping

@@ -1,0 +1,117 @@
+#pragma once
+// The multifloor mapping pipeline of one recording: LiDAR odometry and the
+// scans' lift-car cues while the scans come; at the end the barometer's
+// floors and transitions, one pose graph with what each sensor knows
+// (munes::graph), every scan's pose corrected, and the map folder
+// (io::MapFolder) with floors, elevators and stairs. ROS-free: the caller
+// feeds scans and pressure samples from a bag or from the simulator.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "munes/baro/baro_pipeline.hpp"
+#include "munes/graph/pose_graph.hpp"
+#include "munes/io/map_folder.hpp"
+#include "munes/mapping/keyframe_store.hpp"
+#include "munes/odometry/lidar_odometry.hpp"
+#include "munes/transit/scan_cues.hpp"
+
+namespace munes::mapping {
+
+/// How the pose graph weighs each sensor.
+struct GraphConfig {
+  /// Odometry between consecutive keyframes (0.25 m or 5 deg apart): the
+  /// odometry drifts ~0.3 % of the path and ~0.01 deg/m, so a few mm and a
+  /// few hundredths of a degree a step; the figures only weigh the odometry
+  /// against the altitude factors below [rad], [m].
+  double rotation_sigma_rad = 0.1 * 3.14159265358979 / 180;
+  double translation_sigma_m = 0.01;
+  /// A direction the scans constrain with normalised information I gets the
+  /// share I / (I + this) of the translation information (as the odometry's
+  /// velocity model does): walls ~0.3 keep 94 %, a corridor's axis ~0.008 30 %.
+  double information_floor = 0.02;
+  /// The LiDAR is blind to z in a closed car (the walls move with it): z
+  /// across a ride gets this sigma, and the barometer's dz decides [m].
+  double blind_z_sigma_m = 100;
+  /// A floor is flat: the sensor of every keyframe on one floor stands at the
+  /// floor's altitude plus its height, within this [m] (Huber beyond 2 sigma,
+  /// so a keyframe labelled on a floor while already on the first step pulls
+  /// little).
+  double on_floor_sigma_m = 0.02;
+  /// Keyframes this close to a transition's ends are not taken to be on a
+  /// floor: the barometer places the ends within a second or two [s].
+  double floor_guard_s = 2.0;
+  /// A ride's dz from the barometer's plateaus either side (0.07-0.12 m
+  /// errors on simulated runs with realistic effects) [m].
+  double ride_dz_sigma_m = 0.08;
+  double prior_sigma = 1e-4;  ///< on the first keyframe [rad], [m]
+  int max_iterations = 50;
+};
+
+struct MappingConfig {
+  odometry::OdometryConfig odometry;
+  baro::BaroOptions baro;  ///< scan_cues are filled by the mapper
+  transit::ScanCueConfig scan_cues;
+  GraphConfig graph;
+  /// false: the barometer is not used (floors from the LiDAR's z alone).
+  bool use_pressure = true;
+  double keyframe_voxel_m = 0.05;  ///< keyframe clouds are kept at this grid
+  double map_voxel_m = 0.05;       ///< one map point per voxel
+  int max_ground_ring = 4;         ///< rings 0..this are ground channels (paper)
+  /// Enclosed scans' returns within this range draw the car's footprint [m].
+  double car_max_range_m = 2.5;
+  /// Two rides whose cars' centres are this close are one elevator [m].
+  double same_shaft_m = 0.75;
+  /// The barometric altitude is averaged over this long where it gives the
+  /// scans' z inside a ride [s].
+  double ride_smoothing_s = 1.0;
+  /// Height of the shaft column drawn above the highest floor served [m].
+  double shaft_column_height_m = 2.4;
+};
+
+struct MappingSummary {
+  std::size_t scans = 0, skipped_scans = 0, keyframes = 0, map_points = 0, ground_points = 0;
+  std::size_t pressure_samples = 0, pressure_gaps = 0;
+  std::size_t floors = 0, transitions = 0, elevators = 0, stairs = 0;
+  bool used_pressure = true;
+  graph::FactorCounts factors;
+  graph::OptimizeReport optimisation;
+  double sensor_height_m = 0;
+  double odometry_s = 0, finish_s = 0;  ///< wall time of the scans' pass and of finish()
+  std::vector<std::string> warnings;
+};
+
+struct MapResult {
+  io::MapFolder folder;    ///< poses and points in the map frame
+  baro::FloorTrack track;  ///< floors and transitions as tracked (pressure or the LiDAR's z)
+  std::vector<StampedPose> odometry;  ///< every accepted scan, odometry frame
+  MappingSummary summary;
+};
+
+class Mapper {
+ public:
+  /// `warn` receives one line per problem kind, as the odometry's.
+  explicit Mapper(MappingConfig config = {}, std::function<void(const std::string&)> warn = {});
+
+  void add_scan(const Scan& scan);
+  void add_pressure(const PressureSample& sample);
+  std::size_t scans() const { return scans_.size(); }
+
+  /// Floors, graph and map of what was added so far (callable again, e.g.
+  /// with and without the barometer). Throws InputError when no scan could be
+  /// used.
+  MapResult finish() const { return finish(config_.use_pressure); }
+  MapResult finish(bool use_pressure) const;
+
+ private:
+  MappingConfig config_;
+  std::function<void(const std::string&)> warn_;
+  odometry::LidarOdometry odometry_;
+  transit::ScanCueTracker cues_;
+  std::vector<ScanRecord> scans_;
+  std::vector<KeyframeRecord> keyframes_;
+  std::vector<PressureSample> pressure_;
+  double odometry_s_ = 0;
+};
+
+}  // namespace munes::mapping

@@ -1,0 +1,174 @@
+// `munes eval paper --table 1` (the paper's Table 1 beside munes' figures)
+// and `munes eval map` (maps of simulated runs against their ground truth).
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "mount.hpp"
+#include "munes/core/error.hpp"
+#include "munes/eval/mapping_evaluation.hpp"
+
+namespace munes::cli {
+namespace {
+
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+void check_common(int seeds, double azimuth_step_deg) {
+  if (seeds < 1) throw InputError("the number of seeds or trials must be at least 1");
+  if (!(azimuth_step_deg >= 0.1 && azimuth_step_deg <= 10))
+    throw InputError("--azimuth-step must be between 0.1 and 10 degrees");
+}
+
+void print_progress(const eval::MappingRunMetrics& m) {
+  std::fprintf(stderr,
+               "%s %s seed %llu: %.0f s, elevation err %.3f m (LiDAR only %.3f m), ATE %.3f m "
+               "(%.3f m), floors %zu%s, tilt %.3f deg, ground std %.3f m, %.1f s\n",
+               m.building.c_str(), m.scenario.c_str(), static_cast<unsigned long long>(m.seed),
+               m.duration_s, m.munes.elevation_error_m, m.lidar_only.elevation_error_m,
+               m.munes.ate_m, m.lidar_only.ate_m, m.munes.floors,
+               m.munes.floors_match ? "" : " (labels wrong)", m.munes.max_tilt_deg,
+               m.munes.max_ground_std_m, m.wall_s);
+}
+
+nlohmann::json run_json(const eval::MappingRunMetrics& r) {
+  auto metrics = [](const eval::MapMetrics& m) {
+    return nlohmann::json{{"elevation_error_m", m.elevation_error_m},
+                          {"ate_m", m.ate_m},
+                          {"floor_altitude_error_m", number(m.floor_altitude_error_m)},
+                          {"tilt_deg", m.max_tilt_deg},
+                          {"ground_std_m", m.max_ground_std_m},
+                          {"floors", m.floors},
+                          {"floors_match", m.floors_match},
+                          {"transitions", m.transitions},
+                          {"elevators", m.elevators}};
+  };
+  return {{"building", r.building},
+          {"scenario", r.scenario},
+          {"seed", r.seed},
+          {"duration_s", r.duration_s},
+          {"munes", metrics(r.munes)},
+          {"lidar_only", metrics(r.lidar_only)},
+          {"wall_s", r.wall_s}};
+}
+
+struct PaperRow {
+  const char* key;
+  const char* scenario;
+  double paper_mu, paper_sigma, target;
+};
+constexpr PaperRow kTable1[] = {{"stairs", "stairs", 0.36, 0.03, 0.05},
+                                {"elevator", "elevator", 0.53, 0.14, 0.08},
+                                {"same_floor", "same-floor", 0.26, 0.10, 0.05}};
+
+}  // namespace
+
+int run_eval_paper(const EvalPaperOptions& o) {
+  if (o.table != 0 && o.table != 1)
+    throw InputError("--table " + std::to_string(o.table) + ": only Table 1 is implemented yet");
+  check_common(o.trials, o.azimuth_step_deg);
+  eval::MappingEvaluationOptions options;
+  options.buildings = {"building1"};
+  options.scenarios = {"stairs", "elevator", "same-floor"};
+  options.seeds = o.trials;
+  options.azimuth_step_deg = o.azimuth_step_deg;
+  if (!o.quiet) options.on_run = print_progress;
+  std::vector<eval::MappingRunMetrics> runs = eval::evaluate_mapping(options);
+  options.scenarios = {"tour"};
+  options.seeds = 1;
+  const std::vector<eval::MappingRunMetrics> tour = eval::evaluate_mapping(options);
+
+  nlohmann::json j = {{"format", "munes.eval-paper/1"}, {"trials", o.trials}};
+  bool met = true;
+  if (!o.json) {
+    std::printf("Table 1: absolute elevation error, building1, %d trials, no loop closing [m]\n",
+                o.trials);
+    std::printf("%-11s %-17s %-17s %-17s %s\n", "case", "LiDAR only", "munes", "paper (MuNES)",
+                "target");
+  }
+  for (const PaperRow& row : kTable1) {
+    std::vector<double> lidar, munes;
+    for (const auto& r : runs)
+      if (r.scenario == row.scenario)
+        lidar.push_back(r.lidar_only.elevation_error_m), munes.push_back(r.munes.elevation_error_m);
+    const eval::MeanStd l = eval::mean_std(lidar), m = eval::mean_std(munes);
+    met = met && m.mean <= row.target;
+    j["table1"][row.key] = {
+        {"lidar_only", {{"mu_err_m", number(l.mean)}, {"sigma_err_m", number(l.std)}}},
+        {"munes", {{"mu_err_m", number(m.mean)}, {"sigma_err_m", number(m.std)}}},
+        {"paper", {{"mu_err_m", row.paper_mu}, {"sigma_err_m", row.paper_sigma}}},
+        {"target_mu_err_m", row.target}};
+    if (!o.json)
+      std::printf("%-11s %.3f (%.3f)     %.3f (%.3f)     %.2f (%.2f)       <= %.2f %s\n", row.key,
+                  l.mean, l.std, m.mean, m.std, row.paper_mu, row.paper_sigma, row.target,
+                  m.mean <= row.target ? "met" : "NOT MET");
+  }
+  const eval::MappingRunMetrics& t = tour.front();
+  j["ate_m"] = t.munes.ate_m;
+  j["tilt_deg"] = t.munes.max_tilt_deg;
+  j["tour"] = run_json(t);
+  j["runs"] = nlohmann::json::array();
+  for (const auto& r : runs) j["runs"].push_back(run_json(r));
+  j["targets_met"] = met;
+  if (o.json)
+    std::printf("%s\n", j.dump(2).c_str());
+  else
+    std::printf(
+        "building1 tour (seed 1): ATE %.3f m (LiDAR only %.3f m), floors' tilt %.3f deg, "
+        "ground std %.3f m, floor altitudes within %.3f m\n",
+        t.munes.ate_m, t.lidar_only.ate_m, t.munes.max_tilt_deg, t.munes.max_ground_std_m,
+        t.munes.floor_altitude_error_m);
+  return kOk;
+}
+
+int run_eval_map(const EvalMapOptions& o) {
+  check_common(o.seeds, o.azimuth_step_deg);
+  eval::MappingEvaluationOptions options;
+  options.buildings = o.buildings;
+  options.scenarios = o.scenarios;
+  options.seeds = o.seeds;
+  options.first_seed = o.first_seed;
+  options.azimuth_step_deg = o.azimuth_step_deg;
+  options.mount = mount_from_option(o.mount);
+  if (!o.quiet) options.on_run = print_progress;
+  const std::vector<eval::MappingRunMetrics> runs = eval::evaluate_mapping(options);
+  if (o.json) {
+    nlohmann::json j = {{"format", "munes.eval-map/1"}, {"runs", nlohmann::json::array()}};
+    for (const auto& r : runs) j["runs"].push_back(run_json(r));
+    std::printf("%s\n", j.dump(2).c_str());
+    return kOk;
+  }
+  std::printf("%-10s %-10s %5s  %-15s %-15s %-13s %-11s %-11s %s\n", "building", "scenario", "runs",
+              "ATE m mean/max", "LiDAR-only ATE", "elev err m", "floor alt m", "tilt deg",
+              "ground std m");
+  for (const std::string& b : o.buildings)
+    for (const std::string& s : o.scenarios) {
+      std::vector<double> ate, ate_l, elev, alt, tilt, std_m;
+      int wrong = 0;
+      for (const auto& r : runs) {
+        if (r.building != b || r.scenario != s) continue;
+        ate.push_back(r.munes.ate_m), ate_l.push_back(r.lidar_only.ate_m);
+        elev.push_back(r.munes.elevation_error_m), tilt.push_back(r.munes.max_tilt_deg);
+        std_m.push_back(r.munes.max_ground_std_m);
+        if (std::isfinite(r.munes.floor_altitude_error_m))
+          alt.push_back(r.munes.floor_altitude_error_m);
+        else
+          ++wrong;
+      }
+      auto max_of = [](const std::vector<double>& v) {
+        return v.empty() ? NAN : *std::max_element(v.begin(), v.end());
+      };
+      std::printf(
+          "%-10s %-10s %5zu  %.3f / %.3f   %.3f / %.3f   %.3f / %.3f %.3f%s  %.3f       %.3f\n",
+          b.c_str(), s.c_str(), ate.size(), eval::mean_std(ate).mean, max_of(ate),
+          eval::mean_std(ate_l).mean, max_of(ate_l), eval::mean_std(elev).mean, max_of(elev),
+          max_of(alt), wrong ? "*" : " ", max_of(tilt), max_of(std_m));
+    }
+  std::printf(
+      "ATE: RMSE over every scan, SE(3) aligned; elev err: Table 1's elevation error, mean "
+      "/ max; floor alt: worst |mapped - true| floor altitude (* some run's floor labels "
+      "wrong); tilt: worst angle between two floors; ground std: worst floor's spread\n");
+  return kOk;
+}
+
+}  // namespace munes::cli

@@ -1,0 +1,159 @@
+// `munes map --bag FILE --out DIR`: the multifloor map of one recording, as
+// the map folder `munes plan --map DIR` reads (include/munes/io/map_folder.hpp).
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "munes/core/error.hpp"
+#include "munes/io/bag.hpp"
+#include "munes/io/map_folder.hpp"
+#include "munes/mapping/mapper.hpp"
+
+namespace munes::cli {
+namespace {
+namespace fs = std::filesystem;
+
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int) { g_interrupted = 1; }
+
+// Thrown through the bag reader (not a std::exception, so it passes its
+// error translation) to stop reading and map what came so far.
+struct Interrupted {};
+
+void check_output_folder(const MapOptions& o) {
+  std::error_code ec;
+  if (fs::exists(o.out, ec) && !fs::is_directory(o.out, ec))
+    throw InputError("--out '" + o.out + "' exists and is not a folder");
+  if (fs::equivalent(o.out, o.bag, ec)) throw InputError("--out must not be the input bag");
+  if (fs::is_directory(o.out, ec) && !fs::is_empty(o.out, ec) && !o.force)
+    throw InputError("output folder '" + o.out + "' exists and is not empty (--force overwrites)");
+}
+
+nlohmann::json summary_json(const mapping::MapResult& r, double wall_s, double recording_s,
+                            bool interrupted, const io::BagReadReport& bag) {
+  const mapping::MappingSummary& s = r.summary;
+  nlohmann::json floors = nlohmann::json::array();
+  for (const io::MapFloor& f : r.folder.floors)
+    floors.push_back({{"index", f.index}, {"altitude_m", f.altitude_m}, {"tilt_deg", f.tilt_deg}});
+  return {{"format", "munes.map-summary/1"},
+          {"frame", "map"},
+          {"scans", s.scans},
+          {"skipped_scans", s.skipped_scans},
+          {"skipped_messages", bag.skipped_messages},
+          {"keyframes", s.keyframes},
+          {"map_points", s.map_points},
+          {"ground_points", s.ground_points},
+          {"pressure_samples", s.pressure_samples},
+          {"pressure_gaps", s.pressure_gaps},
+          {"used_pressure", s.used_pressure},
+          {"floors", floors},
+          {"transitions", s.transitions},
+          {"elevators", s.elevators},
+          {"stairs", s.stairs},
+          {"sensor_height_m", s.sensor_height_m},
+          {"factors",
+           {{"relative", s.factors.relative},
+            {"prior", s.factors.prior},
+            {"on_floor", s.factors.on_floor},
+            {"altitude_difference", s.factors.altitude_difference},
+            {"altitude", s.factors.altitude}}},
+          {"optimisation",
+           {{"iterations", s.optimisation.iterations},
+            {"initial_cost", s.optimisation.initial_cost},
+            {"final_cost", s.optimisation.final_cost},
+            {"converged", s.optimisation.converged}}},
+          {"recording_s", recording_s},
+          {"odometry_s", s.odometry_s},
+          {"finish_s", s.finish_s},
+          {"wall_s", wall_s},
+          {"real_time_factor", wall_s > 0 ? recording_s / wall_s : 0.0},
+          {"interrupted", interrupted},
+          {"warnings", s.warnings}};
+}
+
+}  // namespace
+
+int run_map(const MapOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  check_output_folder(o);
+  const io::BagInfo info = io::read_bag_info(o.bag);
+  std::uint64_t expected = 0, pressure = 0;
+  for (const io::BagTopicInfo& t : info.topics) {
+    if (t.topic == o.scan_topic) expected = t.count;
+    if (t.topic == o.pressure_topic) pressure = t.count;
+  }
+  if (expected == 0) throw InputError("bag '" + o.bag + "' has no messages on " + o.scan_topic);
+  auto warn = [](const std::string& m) { std::fprintf(stderr, "munes: warning: %s\n", m.c_str()); };
+  if (pressure == 0 && !o.no_pressure)
+    warn("bag has no messages on " + o.pressure_topic + ": mapping with the LiDAR alone");
+
+  mapping::MappingConfig config;
+  config.use_pressure = !o.no_pressure;
+  mapping::Mapper mapper(config, warn);
+  const bool progress = !o.quiet && isatty(2);
+  if (!o.quiet && !progress) std::fprintf(stderr, "map: reading %s\n", o.bag.c_str());
+  io::BagReadOptions options;
+  options.scan_topic = o.scan_topic;
+  options.pressure_topic = o.pressure_topic;
+  g_interrupted = 0;
+  auto previous_int = std::signal(SIGINT, on_interrupt);
+  auto previous_term = std::signal(SIGTERM, on_interrupt);
+  io::BagReadReport report;
+  bool interrupted = false;
+  try {
+    report = io::read_bag(
+        o.bag, options,
+        [&](const Scan& scan) {
+          if (g_interrupted) throw Interrupted{};
+          mapper.add_scan(scan);
+          const std::size_t done = mapper.scans();
+          if (progress && (done % 50 == 0 || done == expected))
+            std::fprintf(stderr, "\rmap: scan %zu / %llu", done,
+                         static_cast<unsigned long long>(expected));
+        },
+        o.no_pressure ? std::function<void(const PressureSample&)>()
+                      : [&](const PressureSample& p) { mapper.add_pressure(p); });
+  } catch (const Interrupted&) {
+    interrupted = true;
+  }
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
+  if (progress) std::fprintf(stderr, "\n");
+  if (interrupted)
+    warn("interrupted: mapping the " + std::to_string(mapper.scans()) + " scans read");
+  for (const std::string& w : report.warnings) warn(w);
+  if (report.skipped_messages > 0)
+    warn(std::to_string(report.skipped_messages) + " corrupt or unreadable messages skipped");
+  if (!o.quiet && !progress) std::fprintf(stderr, "map: optimising and building the map\n");
+  mapping::MapResult result = mapper.finish();
+  for (const std::string& w : result.summary.warnings) warn(w);
+
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double recording =
+      result.folder.trajectory.empty()
+          ? 0.0
+          : result.folder.trajectory.back().stamp - result.folder.trajectory.front().stamp;
+  result.folder.summary_json =
+      summary_json(result, wall, recording, interrupted, report).dump(2) + "\n";
+  io::write_map_folder(o.out, result.folder);
+  if (!o.quiet) {
+    const mapping::MappingSummary& s = result.summary;
+    std::printf(
+        "map: %zu scans, %zu keyframes, %zu floors, %zu transitions (%zu elevators, %zu "
+        "stairs), %zu map points, %.1f s for %.1f s of recording (%.1fx real time) -> %s\n",
+        s.scans, s.keyframes, s.floors, s.transitions, s.elevators, s.stairs, s.map_points, wall,
+        recording, wall > 0 ? recording / wall : 0.0, o.out.c_str());
+    for (const io::MapFloor& f : result.folder.floors)
+      std::printf("  floor %d: altitude %+.3f m, %zu keyframes, tilt %.3f deg\n", f.index,
+                  f.altitude_m, f.keyframes, f.tilt_deg);
+  }
+  return interrupted ? 130 : kOk;
+}
+
+}  // namespace munes::cli

@@ -1,0 +1,125 @@
+#include "munes/mapping/graph_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace munes::mapping {
+namespace {
+
+bool overlaps(double a0, double a1, double b0, double b1) { return a0 <= b1 && b0 <= a1; }
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+std::vector<KeyframePlace> place_keyframes(const std::vector<KeyframeRecord>& keyframes,
+                                           const baro::FloorTrack& track, double guard_s) {
+  std::vector<KeyframePlace> out(keyframes.size());
+  const auto& tr = track.transitions;
+  for (std::size_t k = 0; k < keyframes.size(); ++k) {
+    const double t = keyframes[k].stamp;
+    KeyframePlace& p = out[k];
+    p.floor = track.start_floor;
+    for (std::size_t i = 0; i < tr.size(); ++i) {
+      if (t > tr[i].t_end + guard_s) {
+        p.floor = tr[i].to_floor;
+        continue;
+      }
+      if (t >= tr[i].t_start - guard_s) {
+        p.on_floor = false;
+        p.transition = static_cast<int>(i);
+        p.floor = tr[i].from_floor;
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+graph::Matrix6d odometry_information(const std::vector<ScanRecord>& scans,
+                                     const KeyframeRecord& from, const KeyframeRecord& to,
+                                     bool blind_z, const GraphConfig& c) {
+  Eigen::Matrix3d mean = Eigen::Matrix3d::Zero();
+  int n = 0;
+  for (std::size_t s = from.scan + 1; s <= to.scan && s < scans.size(); ++s) {
+    blind_z = blind_z || scans[s].enclosed;
+    if (scans[s].failed || scans[s].enclosed) continue;
+    mean += scans[s].information;
+    ++n;
+  }
+  // No registered scan in between (a held pose): its translation is the
+  // prediction's, about as good as one scan of moderate walls.
+  mean = n ? Eigen::Matrix3d(mean / n) : Eigen::Matrix3d(0.1 * Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3d share =
+      mean * (mean + c.information_floor * Eigen::Matrix3d::Identity()).inverse();
+  Eigen::Matrix3d world =
+      0.5 * (share + share.transpose()) / (c.translation_sigma_m * c.translation_sigma_m);
+  // Every direction keeps a little, so that the graph is never singular.
+  world += 1e-6 / (c.translation_sigma_m * c.translation_sigma_m) * Eigen::Matrix3d::Identity();
+  if (blind_z) {
+    world.row(2).setZero(), world.col(2).setZero();
+    world(2, 2) = 1 / (c.blind_z_sigma_m * c.blind_z_sigma_m);
+  }
+  const Eigen::Matrix3d R = from.odometry.linear();
+  graph::Matrix6d info = graph::Matrix6d::Zero();
+  info.topLeftCorner<3, 3>() =
+      Eigen::Matrix3d::Identity() / (c.rotation_sigma_rad * c.rotation_sigma_rad);
+  info.bottomRightCorner<3, 3>() = R.transpose() * world * R;
+  return info;
+}
+
+BuiltGraph build_graph(const std::vector<KeyframeRecord>& keyframes,
+                       const std::vector<ScanRecord>& scans, const baro::FloorTrack& track,
+                       const std::vector<KeyframePlace>& places, double sensor_height_m,
+                       bool use_pressure, const GraphConfig& c) {
+  BuiltGraph out;
+  graph::PoseGraph& g = out.graph;
+  for (const KeyframeRecord& k : keyframes) g.add_node(k.stamp, k.odometry);
+  if (keyframes.empty()) return out;
+  g.add_prior(0, keyframes[0].odometry,
+              graph::Matrix6d::Identity() / (c.prior_sigma * c.prior_sigma));
+
+  auto in_ride = [&](double t0, double t1) {
+    return std::any_of(track.transitions.begin(), track.transitions.end(),
+                       [&](const baro::Transition& t) {
+                         return t.kind == transit::TransitionKind::kElevator &&
+                                overlaps(t0, t1, t.t_start, t.t_end);
+                       });
+  };
+  for (std::size_t k = 1; k < keyframes.size(); ++k) {
+    const KeyframeRecord &a = keyframes[k - 1], &b = keyframes[k];
+    const bool blind = in_ride(a.stamp, b.stamp);
+    g.add_relative(k - 1, k, a.odometry.inverse() * b.odometry,
+                   odometry_information(scans, a, b, blind, c));
+  }
+
+  // A floor is flat: one altitude per floor label, every keyframe on its plateau on it.
+  std::map<int, std::vector<double>> heights;
+  for (std::size_t k = 0; k < keyframes.size(); ++k)
+    if (places[k].on_floor)
+      heights[places[k].floor].push_back(keyframes[k].odometry.translation().z() - sensor_height_m);
+  for (auto& [label, zs] : heights) out.floor_variable[label] = g.add_floor(median(zs));
+  for (std::size_t k = 0; k < keyframes.size(); ++k)
+    if (places[k].on_floor)
+      g.add_on_floor(k, out.floor_variable.at(places[k].floor), sensor_height_m, c.on_floor_sigma_m,
+                     /*robust=*/true);
+
+  // Each ride's dz once, between the last keyframe before it and the first after.
+  if (use_pressure)
+    for (const baro::Transition& t : track.transitions) {
+      if (t.kind != transit::TransitionKind::kElevator || !std::isfinite(t.dz_m)) continue;
+      std::size_t before = keyframes.size(), after = keyframes.size();
+      for (std::size_t k = 0; k < keyframes.size(); ++k) {
+        if (keyframes[k].stamp <= t.t_start) before = k;
+        if (keyframes[k].stamp >= t.t_end && after == keyframes.size()) after = k;
+      }
+      if (before < keyframes.size() && after < keyframes.size() && before < after)
+        g.add_altitude_difference(before, after, t.dz_m, c.ride_dz_sigma_m);
+    }
+  return out;
+}
+
+}  // namespace munes::mapping

@@ -1,0 +1,256 @@
+#include "munes/mapping/mapper.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "munes/core/error.hpp"
+#include "munes/mapping/graph_builder.hpp"
+#include "munes/mapping/map_assembly.hpp"
+#include "munes/mapping/map_objects.hpp"
+
+namespace munes::mapping {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+odometry::OdometryConfig with_keyframes(odometry::OdometryConfig c) {
+  c.keep_keyframes = true;
+  return c;
+}
+
+// A pressure stream's gaps: intervals over 1 s, or five times the median
+// spacing when that is longer (a slow sensor).
+std::size_t count_gaps(const std::vector<PressureSample>& samples) {
+  if (samples.size() < 3) return 0;
+  std::vector<double> dt;
+  for (std::size_t i = 1; i < samples.size(); ++i)
+    dt.push_back(samples[i].stamp - samples[i - 1].stamp);
+  std::vector<double> sorted = dt;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double limit = std::max(1.0, 5 * sorted[sorted.size() / 2]);
+  return static_cast<std::size_t>(
+      std::count_if(dt.begin(), dt.end(), [&](double d) { return d > limit; }));
+}
+
+// The track from the LiDAR's z when there is no barometer: stairs show, rides do not.
+baro::FloorTrack lidar_floor_track(const std::vector<ScanRecord>& scans,
+                                   const std::vector<transit::ScanCue>& cues,
+                                   const MappingConfig& config) {
+  std::vector<baro::AltitudeSample> altitudes;
+  const double z0 = scans.front().odometry.translation().z();
+  for (const ScanRecord& s : scans)
+    altitudes.push_back({s.stamp, s.odometry.translation().z() - z0});
+  const auto tracker = baro::make_floor_tracker(baro::FloorMethod::kPlateau, config.baro.tracker,
+                                                {}, config.baro.start_floor);
+  baro::FloorTrack track = tracker->track(altitudes);
+  baro::classify_kinds(track.transitions, cues, config.baro.tracker.kind, config.scan_cues);
+  return track;
+}
+
+// Inside a ride the LiDAR is blind to z: the scans between the keyframes
+// either side of it take the barometer's profile, scaled to the graph's ends
+// (the graph holds the ride's dz, the profile its shape).
+void ride_heights(const baro::Transition& ride, const std::vector<KeyframeRecord>& keyframes,
+                  const std::vector<double>& stamps,
+                  const std::vector<baro::AltitudeSample>& altitudes, double smoothing_s,
+                  double lag_s, std::vector<Eigen::Isometry3d>& poses) {
+  std::size_t a = stamps.size(), b = stamps.size();
+  for (const KeyframeRecord& k : keyframes) {
+    if (k.stamp <= ride.t_start) a = k.scan;
+    if (k.stamp >= ride.t_end && b == stamps.size()) b = k.scan;
+  }
+  if (a >= stamps.size() || b >= stamps.size() || b <= a + 1 || altitudes.empty()) return;
+  // The altitude averaged over +-smoothing_s / 2 (the barometer's noise is
+  // ~0.1 m), `lag_s` later: Eq. 1's trailing mean lags by half its window.
+  auto height = [&](double t) {
+    t += lag_s;
+    double sum = 0;
+    int n = 0;
+    const auto first =
+        std::lower_bound(altitudes.begin(), altitudes.end(), t - smoothing_s / 2,
+                         [](const baro::AltitudeSample& s, double v) { return s.stamp < v; });
+    for (auto it = first; it != altitudes.end() && it->stamp <= t + smoothing_s / 2; ++it)
+      sum += it->altitude_m, ++n;
+    return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+  };
+  // Still at a floor before t_start and after t_end (doors and waiting move
+  // the pressure, not the car); the profile between.
+  const double ha = height(ride.t_start), hb = height(ride.t_end);
+  const double za = poses[a].translation().z(), zb = poses[b].translation().z();
+  if (!std::isfinite(ha) || !std::isfinite(hb) || std::abs(hb - ha) < 0.5) return;
+  const double scale = (zb - za) / (hb - ha);
+  for (std::size_t i = a + 1; i < b; ++i) {
+    const double h = stamps[i] <= ride.t_start ? ha
+                     : stamps[i] >= ride.t_end ? hb
+                                               : height(stamps[i]);
+    if (std::isfinite(h)) poses[i].translation().z() = za + scale * (h - ha);
+  }
+}
+
+}  // namespace
+
+Mapper::Mapper(MappingConfig config, std::function<void(const std::string&)> warn)
+    : config_(std::move(config)),
+      warn_(std::move(warn)),
+      odometry_(with_keyframes(config_.odometry), warn_),
+      cues_(config_.scan_cues) {}
+
+void Mapper::add_scan(const Scan& scan) {
+  const auto t0 = Clock::now();
+  cues_.add(scan);
+  const odometry::OdometryStep step = odometry_.process(scan);
+  if (step.accepted) {
+    ScanRecord r;
+    r.stamp = step.pose.stamp;
+    r.odometry = step.pose.isometry();
+    r.information = step.translation_information;
+    r.enclosed = step.enclosed;
+    r.failed = step.quality.failed;
+    if (step.enclosed) r.has_footprint = car_footprint(scan, config_.car_max_range_m, &r.footprint);
+    scans_.push_back(r);
+    for (odometry::Keyframe& k : odometry_.take_keyframes())
+      keyframes_.push_back(
+          {k.stamp, k.pose, scans_.size() - 1, downsample(k.scan, config_.keyframe_voxel_m)});
+  }
+  odometry_s_ += seconds_since(t0);
+}
+
+void Mapper::add_pressure(const PressureSample& sample) { pressure_.push_back(sample); }
+
+MapResult Mapper::finish(bool use_pressure) const {
+  const auto t0 = Clock::now();
+  if (scans_.empty() || keyframes_.empty())
+    throw InputError("no scan could be used for the map (all empty or invalid)");
+  MapResult out;
+  MappingSummary& sum = out.summary;
+  sum.scans = odometry_.summary().scans;
+  sum.skipped_scans = odometry_.summary().skipped;
+  sum.keyframes = keyframes_.size();
+  sum.pressure_samples = pressure_.size();
+  sum.pressure_gaps = count_gaps(pressure_);
+  sum.sensor_height_m = odometry_.sensor_height();
+  sum.odometry_s = odometry_s_;
+  if (use_pressure && pressure_.size() < 2) {
+    sum.warnings.push_back("no pressure samples: the map uses the LiDAR alone (no elevator rides)");
+    use_pressure = false;
+  }
+  sum.used_pressure = use_pressure;
+  if (sum.pressure_gaps > 0)
+    sum.warnings.push_back(std::to_string(sum.pressure_gaps) +
+                           " gaps in the pressure stream were bridged");
+
+  // Floors and transitions.
+  std::vector<baro::AltitudeSample> altitudes;
+  if (use_pressure) {
+    baro::BaroOptions options = config_.baro;
+    options.scan_cues = cues_.cues();
+    options.scan_cue_config = config_.scan_cues;
+    baro::BaroResult baro = baro::process_pressure(pressure_, options);
+    out.track = std::move(baro.track);
+    altitudes = std::move(baro.altitudes);
+  } else {
+    out.track = lidar_floor_track(scans_, cues_.cues(), config_);
+  }
+
+  // The graph.
+  const std::vector<KeyframePlace> places =
+      place_keyframes(keyframes_, out.track, config_.graph.floor_guard_s);
+  BuiltGraph built = build_graph(keyframes_, scans_, out.track, places, sum.sensor_height_m,
+                                 use_pressure, config_.graph);
+  sum.optimisation = built.graph.optimize(config_.graph.max_iterations);
+  sum.factors = built.graph.counts();
+
+  std::vector<double> kf_stamps, scan_stamps;
+  std::vector<Eigen::Isometry3d> kf_odometry, kf_poses, scan_odometry;
+  for (std::size_t k = 0; k < keyframes_.size(); ++k) {
+    kf_stamps.push_back(keyframes_[k].stamp);
+    kf_odometry.push_back(keyframes_[k].odometry);
+    kf_poses.push_back(built.graph.pose(k));
+  }
+  for (const ScanRecord& s : scans_) {
+    scan_stamps.push_back(s.stamp);
+    scan_odometry.push_back(s.odometry);
+    out.odometry.push_back(StampedPose::from_isometry(s.stamp, s.odometry));
+  }
+  std::vector<Eigen::Isometry3d> scan_poses =
+      graph::corrected_poses(scan_stamps, scan_odometry, kf_stamps, kf_odometry, kf_poses);
+  if (use_pressure)
+    for (const baro::Transition& t : out.track.transitions)
+      if (t.kind == transit::TransitionKind::kElevator)
+        ride_heights(t, keyframes_, scan_stamps, altitudes, config_.ride_smoothing_s,
+                     0.5 * config_.baro.altimeter.max_window_s, scan_poses);
+
+  // Floors' ground levels; keyframes in a transition take the floor nearest their feet.
+  std::map<int, double> ground_z;
+  for (const auto& [label, var] : built.floor_variable)
+    ground_z[label] = built.graph.floor_altitude(var);
+  std::vector<int> labels(keyframes_.size());
+  std::map<int, std::size_t> keyframes_on;
+  for (std::size_t k = 0; k < keyframes_.size(); ++k) {
+    labels[k] = places[k].floor;
+    if (places[k].on_floor) {
+      ++keyframes_on[labels[k]];
+      continue;
+    }
+    const double feet = kf_poses[k].translation().z() - sum.sensor_height_m;
+    double best = 1e300;
+    for (const auto& [label, z] : ground_z)
+      if (std::abs(feet - z) < best) best = std::abs(feet - z), labels[k] = label;
+  }
+
+  io::MapFolder& f = out.folder;
+  AssembledClouds clouds =
+      assemble_clouds(keyframes_, kf_poses, labels, config_.map_voxel_m, config_.max_ground_ring);
+  f.map = std::move(clouds.map);
+  f.ground = std::move(clouds.ground);
+  for (std::size_t s = 0; s < scans_.size(); ++s)
+    f.trajectory.push_back(StampedPose::from_isometry(scans_[s].stamp, scan_poses[s]));
+  for (std::size_t k = 0; k < keyframes_.size(); ++k)
+    f.keyframes.push_back(StampedPose::from_isometry(kf_stamps[k], kf_poses[k]));
+
+  const int start = out.track.start_floor;
+  const double start_z = ground_z.count(start) ? ground_z.at(start) : 0.0;
+  for (const auto& [label, z] : ground_z) {
+    const GroundPlane plane = fit_floor_plane(f.ground, label, z);
+    f.floors.push_back({label, z - start_z, z, keyframes_on[label], plane.tilt_deg});
+  }
+
+  std::vector<RideObservation> rides;
+  int stairs = 0;
+  for (const baro::Transition& t : out.track.transitions) {
+    const bool known = ground_z.count(t.from_floor) && ground_z.count(t.to_floor);
+    const double dz = known ? ground_z.at(t.to_floor) - ground_z.at(t.from_floor) : t.dz_m;
+    f.transitions.push_back({t.t_start, t.t_end, t.from_floor, t.to_floor, dz, to_string(t.kind)});
+    if (t.kind == transit::TransitionKind::kElevator)
+      rides.push_back(observe_ride(t, scans_, scan_poses));
+    else
+      f.stairs.push_back(stairs_object(t, scan_stamps, scan_poses, stairs++));
+  }
+  f.elevators = group_elevators(rides, ground_z, config_.same_shaft_m);
+  for (const io::MapElevator& e : f.elevators) {
+    std::vector<Eigen::Vector2d> doors;
+    for (const RideObservation& r : rides)
+      if ((r.centre - Eigen::Vector2d(e.x, e.y)).norm() <= config_.same_shaft_m)
+        doors.insert(doors.end(), r.doors.begin(), r.doors.end());
+    for (const io::MapPoint& p :
+         shaft_column(e, doors, ground_z, config_.map_voxel_m, config_.shaft_column_height_m))
+      f.map.push_back(p);
+  }
+
+  sum.map_points = f.map.size();
+  sum.ground_points = f.ground.size();
+  sum.floors = f.floors.size();
+  sum.transitions = f.transitions.size();
+  sum.elevators = f.elevators.size();
+  sum.stairs = f.stairs.size();
+  sum.finish_s = seconds_since(t0);
+  return out;
+}
+
+}  // namespace munes::mapping
