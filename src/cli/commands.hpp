@@ -152,6 +152,9 @@ struct MapOptions {
   std::string pressure_topic = "/pressure";
   bool no_pressure = false;
   bool force = false;
+  int start_floor = 0;  ///< label of the floor the recording starts on
+  std::vector<double>
+      initial_pose;  ///< x y z [m] roll pitch yaw [deg] of the first scan; empty: origin
   bool quiet = false;
 };
 int run_map(const MapOptions& o);

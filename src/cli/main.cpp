@@ -244,6 +244,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   map_cmd->add_flag("--no-pressure", map.no_pressure, "ignore the barometer (LiDAR only)");
   map_cmd->add_flag("--force", map.force, "write into an existing, non-empty folder");
+  map_cmd->add_option("--start-floor", map.start_floor, "label of the floor the recording starts on")
+      ->capture_default_str();
+  map_cmd->add_option("--initial-pose", map.initial_pose,
+                      "the first scan's sensor pose in the map frame: x,y,z [m],roll,pitch,yaw [deg]")
+      ->expected(6)
+      ->delimiter(',');
   map_cmd->add_flag("-q,--quiet", map.quiet, "print only warnings and errors");
   map_cmd->callback([&] { code = run_map(map); });
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "mount.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/map_folder.hpp"
@@ -94,6 +95,9 @@ int run_map(const MapOptions& o) {
 
   mapping::MappingConfig config;
   config.use_pressure = !o.no_pressure;
+  config.baro.start_floor = o.start_floor;
+  if (!o.initial_pose.empty())
+    config.first_pose = mount_from_option(o.initial_pose, "--initial-pose");
   mapping::Mapper mapper(config, warn);
   const bool progress = !o.quiet && isatty(2);
   if (!o.quiet && !progress) std::fprintf(stderr, "map: reading %s\n", o.bag.c_str());

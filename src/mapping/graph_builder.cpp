@@ -59,10 +59,11 @@ graph::Matrix6d odometry_information(const std::vector<ScanRecord>& scans,
       0.5 * (share + share.transpose()) / (c.translation_sigma_m * c.translation_sigma_m);
   // Every direction keeps a little, so that the graph is never singular.
   world += 1e-6 / (c.translation_sigma_m * c.translation_sigma_m) * Eigen::Matrix3d::Identity();
-  if (blind_z) {
-    world.row(2).setZero(), world.col(2).setZero();
-    world(2, 2) = 1 / (c.blind_z_sigma_m * c.blind_z_sigma_m);
-  }
+  // z: the odometry's own (its vertical model and altitude prior hold z
+  // where the registration alone is weak, on stairs), or none in a car.
+  const double z_sigma = blind_z ? c.blind_z_sigma_m : c.z_sigma_m;
+  world.row(2).setZero(), world.col(2).setZero();
+  world(2, 2) = 1 / (z_sigma * z_sigma);
   const Eigen::Matrix3d R = from.odometry.linear();
   graph::Matrix6d info = graph::Matrix6d::Zero();
   info.topLeftCorner<3, 3>() =
@@ -74,19 +75,22 @@ graph::Matrix6d odometry_information(const std::vector<ScanRecord>& scans,
 BuiltGraph build_graph(const std::vector<KeyframeRecord>& keyframes,
                        const std::vector<ScanRecord>& scans, const baro::FloorTrack& track,
                        const std::vector<KeyframePlace>& places, double sensor_height_m,
-                       bool use_pressure, const GraphConfig& c) {
+                       bool use_pressure, const GraphConfig& c, const Eigen::Isometry3d& origin) {
   BuiltGraph out;
   graph::PoseGraph& g = out.graph;
-  for (const KeyframeRecord& k : keyframes) g.add_node(k.stamp, k.odometry);
+  for (const KeyframeRecord& k : keyframes) g.add_node(k.stamp, origin * k.odometry);
   if (keyframes.empty()) return out;
-  g.add_prior(0, keyframes[0].odometry,
+  g.add_prior(0, origin * keyframes[0].odometry,
               graph::Matrix6d::Identity() / (c.prior_sigma * c.prior_sigma));
 
+  // The car surely moves during the core of a ride's height change; the
+  // scans before and after it (doors open, the robot walking in or out) see
+  // the floor, and the enclosed ones are flagged by the odometry.
   auto in_ride = [&](double t0, double t1) {
     return std::any_of(track.transitions.begin(), track.transitions.end(),
                        [&](const baro::Transition& t) {
                          return t.kind == transit::TransitionKind::kElevator &&
-                                overlaps(t0, t1, t.t_start, t.t_end);
+                                overlaps(t0, t1, t.t_motion_start, t.t_motion_end);
                        });
   };
   for (std::size_t k = 1; k < keyframes.size(); ++k) {
@@ -100,24 +104,30 @@ BuiltGraph build_graph(const std::vector<KeyframeRecord>& keyframes,
   std::map<int, std::vector<double>> heights;
   for (std::size_t k = 0; k < keyframes.size(); ++k)
     if (places[k].on_floor)
-      heights[places[k].floor].push_back(keyframes[k].odometry.translation().z() - sensor_height_m);
+      heights[places[k].floor].push_back((origin * keyframes[k].odometry).translation().z() -
+                                         sensor_height_m);
   for (auto& [label, zs] : heights) out.floor_variable[label] = g.add_floor(median(zs));
   for (std::size_t k = 0; k < keyframes.size(); ++k)
     if (places[k].on_floor)
       g.add_on_floor(k, out.floor_variable.at(places[k].floor), sensor_height_m, c.on_floor_sigma_m,
                      /*robust=*/true);
 
-  // Each ride's dz once, between the last keyframe before it and the first after.
+  // Each floor change's barometric dz once, between the last keyframe before
+  // it and the first after: a ride's alone decides its z; on stairs it is
+  // weighed against the LiDAR's chain.
   if (use_pressure)
     for (const baro::Transition& t : track.transitions) {
-      if (t.kind != transit::TransitionKind::kElevator || !std::isfinite(t.dz_m)) continue;
+      if (!std::isfinite(t.dz_m)) continue;
+      const bool ride = t.kind == transit::TransitionKind::kElevator;
+      if (!ride && !(c.stairs_dz_sigma_m > 0)) continue;
       std::size_t before = keyframes.size(), after = keyframes.size();
       for (std::size_t k = 0; k < keyframes.size(); ++k) {
         if (keyframes[k].stamp <= t.t_start) before = k;
         if (keyframes[k].stamp >= t.t_end && after == keyframes.size()) after = k;
       }
       if (before < keyframes.size() && after < keyframes.size() && before < after)
-        g.add_altitude_difference(before, after, t.dz_m, c.ride_dz_sigma_m);
+        g.add_altitude_difference(before, after, t.dz_m,
+                                  ride ? c.ride_dz_sigma_m : c.stairs_dz_sigma_m);
     }
   return out;
 }

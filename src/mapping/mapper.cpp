@@ -54,42 +54,27 @@ baro::FloorTrack lidar_floor_track(const std::vector<ScanRecord>& scans,
 }
 
 // Inside a ride the LiDAR is blind to z: the scans between the keyframes
-// either side of it take the barometer's profile, scaled to the graph's ends
-// (the graph holds the ride's dz, the profile its shape).
+// either side of it move from the one's z to the other's (the graph holds
+// the ride's dz) at a constant speed, over the ramp the barometer's
+// movement core gives (25 to 75 % of the change is half the ramp), shifted
+// back by `lag_s` (Eq. 1's trailing mean lags by half its window). The
+// pressure in a car is the shaft's and pulses with the doors, so its own
+// profile would put the robot metres off while the car stands at a floor.
 void ride_heights(const baro::Transition& ride, const std::vector<KeyframeRecord>& keyframes,
-                  const std::vector<double>& stamps,
-                  const std::vector<baro::AltitudeSample>& altitudes, double smoothing_s,
-                  double lag_s, std::vector<Eigen::Isometry3d>& poses) {
+                  const std::vector<double>& stamps, double lag_s,
+                  std::vector<Eigen::Isometry3d>& poses) {
   std::size_t a = stamps.size(), b = stamps.size();
   for (const KeyframeRecord& k : keyframes) {
     if (k.stamp <= ride.t_start) a = k.scan;
     if (k.stamp >= ride.t_end && b == stamps.size()) b = k.scan;
   }
-  if (a >= stamps.size() || b >= stamps.size() || b <= a + 1 || altitudes.empty()) return;
-  // The altitude averaged over +-smoothing_s / 2 (the barometer's noise is
-  // ~0.1 m), `lag_s` later: Eq. 1's trailing mean lags by half its window.
-  auto height = [&](double t) {
-    t += lag_s;
-    double sum = 0;
-    int n = 0;
-    const auto first =
-        std::lower_bound(altitudes.begin(), altitudes.end(), t - smoothing_s / 2,
-                         [](const baro::AltitudeSample& s, double v) { return s.stamp < v; });
-    for (auto it = first; it != altitudes.end() && it->stamp <= t + smoothing_s / 2; ++it)
-      sum += it->altitude_m, ++n;
-    return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
-  };
-  // Still at a floor before t_start and after t_end (doors and waiting move
-  // the pressure, not the car); the profile between.
-  const double ha = height(ride.t_start), hb = height(ride.t_end);
+  if (a >= stamps.size() || b >= stamps.size() || b <= a + 1) return;
+  const double centre = 0.5 * (ride.t_motion_start + ride.t_motion_end) - lag_s;
+  const double half = std::max(ride.t_motion_end - ride.t_motion_start, 0.1);
   const double za = poses[a].translation().z(), zb = poses[b].translation().z();
-  if (!std::isfinite(ha) || !std::isfinite(hb) || std::abs(hb - ha) < 0.5) return;
-  const double scale = (zb - za) / (hb - ha);
   for (std::size_t i = a + 1; i < b; ++i) {
-    const double h = stamps[i] <= ride.t_start ? ha
-                     : stamps[i] >= ride.t_end ? hb
-                                               : height(stamps[i]);
-    if (std::isfinite(h)) poses[i].translation().z() = za + scale * (h - ha);
+    const double share = std::clamp((stamps[i] - (centre - half)) / (2 * half), 0.0, 1.0);
+    poses[i].translation().z() = za + share * (zb - za);
   }
 }
 
@@ -123,7 +108,8 @@ void Mapper::add_scan(const Scan& scan) {
 
 void Mapper::add_pressure(const PressureSample& sample) { pressure_.push_back(sample); }
 
-MapResult Mapper::finish(bool use_pressure) const {
+MapResult Mapper::finish(bool use_pressure,
+                         const std::optional<Eigen::Isometry3d>& first_pose) const {
   const auto t0 = Clock::now();
   if (scans_.empty() || keyframes_.empty())
     throw InputError("no scan could be used for the map (all empty or invalid)");
@@ -146,14 +132,11 @@ MapResult Mapper::finish(bool use_pressure) const {
                            " gaps in the pressure stream were bridged");
 
   // Floors and transitions.
-  std::vector<baro::AltitudeSample> altitudes;
   if (use_pressure) {
     baro::BaroOptions options = config_.baro;
     options.scan_cues = cues_.cues();
     options.scan_cue_config = config_.scan_cues;
-    baro::BaroResult baro = baro::process_pressure(pressure_, options);
-    out.track = std::move(baro.track);
-    altitudes = std::move(baro.altitudes);
+    out.track = baro::process_pressure(pressure_, options).track;
   } else {
     out.track = lidar_floor_track(scans_, cues_.cues(), config_);
   }
@@ -161,8 +144,11 @@ MapResult Mapper::finish(bool use_pressure) const {
   // The graph.
   const std::vector<KeyframePlace> places =
       place_keyframes(keyframes_, out.track, config_.graph.floor_guard_s);
+  const Eigen::Isometry3d origin =
+      first_pose ? Eigen::Isometry3d(*first_pose * scans_.front().odometry.inverse())
+                 : Eigen::Isometry3d::Identity();
   BuiltGraph built = build_graph(keyframes_, scans_, out.track, places, sum.sensor_height_m,
-                                 use_pressure, config_.graph);
+                                 use_pressure, config_.graph, origin);
   sum.optimisation = built.graph.optimize(config_.graph.max_iterations);
   sum.factors = built.graph.counts();
 
@@ -183,8 +169,8 @@ MapResult Mapper::finish(bool use_pressure) const {
   if (use_pressure)
     for (const baro::Transition& t : out.track.transitions)
       if (t.kind == transit::TransitionKind::kElevator)
-        ride_heights(t, keyframes_, scan_stamps, altitudes, config_.ride_smoothing_s,
-                     0.5 * config_.baro.altimeter.max_window_s, scan_poses);
+        ride_heights(t, keyframes_, scan_stamps, 0.5 * config_.baro.altimeter.max_window_s,
+                     scan_poses);
 
   // Floors' ground levels; keyframes in a transition take the floor nearest their feet.
   std::map<int, double> ground_z;

@@ -29,8 +29,8 @@ std::vector<KeyframePlace> place_keyframes(const std::vector<KeyframeRecord>& ke
 /// The 6x6 information (rotation, translation; in keyframe `from`'s frame)
 /// of the odometry between keyframes `from` and `to`: the mean of their
 /// scans' translation information, each direction's share I / (I + floor),
-/// and no z where the LiDAR was blind (an enclosed scan, or a ride of the
-/// track overlapping the interval).
+/// and no z where the LiDAR was blind (an enclosed scan, or the interval
+/// overlapping the core of a ride's height change).
 graph::Matrix6d odometry_information(const std::vector<ScanRecord>& scans,
                                      const KeyframeRecord& from, const KeyframeRecord& to,
                                      bool blind_z, const GraphConfig& config);
@@ -40,11 +40,13 @@ struct BuiltGraph {
   std::map<int, std::size_t> floor_variable;  ///< floor label -> graph floor index
 };
 
-/// Nodes, odometry, the prior, the floors' flatness, and (with
-/// `use_pressure`) each ride's dz once between the keyframes either side.
+/// Nodes (at `origin` * their odometry pose: the map frame), odometry, the
+/// prior, the floors' flatness, and (with `use_pressure`) each floor
+/// change's barometric dz once between the keyframes either side.
 BuiltGraph build_graph(const std::vector<KeyframeRecord>& keyframes,
                        const std::vector<ScanRecord>& scans, const baro::FloorTrack& track,
                        const std::vector<KeyframePlace>& places, double sensor_height_m,
-                       bool use_pressure, const GraphConfig& config);
+                       bool use_pressure, const GraphConfig& config,
+                       const Eigen::Isometry3d& origin = Eigen::Isometry3d::Identity());
 
 }  // namespace munes::mapping

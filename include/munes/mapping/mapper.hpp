@@ -6,6 +6,7 @@
 // (io::MapFolder) with floors, elevators and stairs. ROS-free: the caller
 // feeds scans and pressure samples from a bag or from the simulator.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,11 @@ struct GraphConfig {
   /// share I / (I + this) of the translation information (as the odometry's
   /// velocity model does): walls ~0.3 keep 94 %, a corridor's axis ~0.008 30 %.
   double information_floor = 0.02;
+  /// z between keyframes: the odometry's z error is 0.02-0.05 m a storey of
+  /// stairs (about 60 keyframes), more than its registration information
+  /// says on floors and less than it says on stairs, where the vertical
+  /// model holds it: one figure everywhere [m].
+  double z_sigma_m = 0.004;
   /// The LiDAR is blind to z in a closed car (the walls move with it): z
   /// across a ride gets this sigma, and the barometer's dz decides [m].
   double blind_z_sigma_m = 100;
@@ -44,6 +50,9 @@ struct GraphConfig {
   /// A ride's dz from the barometer's plateaus either side (0.07-0.12 m
   /// errors on simulated runs with realistic effects) [m].
   double ride_dz_sigma_m = 0.08;
+  /// The same on stairs (0.06-0.14 m errors there, stairwell pressurisation);
+  /// the LiDAR's chain over a flight is of the same order. 0: not used [m].
+  double stairs_dz_sigma_m = 0.10;
   double prior_sigma = 1e-4;  ///< on the first keyframe [rad], [m]
   int max_iterations = 50;
 };
@@ -53,6 +62,10 @@ struct MappingConfig {
   baro::BaroOptions baro;  ///< scan_cues are filled by the mapper
   transit::ScanCueConfig scan_cues;
   GraphConfig graph;
+  /// The first scan's sensor pose in the map frame (a start pose known in a
+  /// building's frame); none: the odometry's frame, gravity-aligned, the
+  /// first sensor at the origin with heading 0.
+  std::optional<Eigen::Isometry3d> first_pose;
   /// false: the barometer is not used (floors from the LiDAR's z alone).
   bool use_pressure = true;
   double keyframe_voxel_m = 0.05;  ///< keyframe clouds are kept at this grid
@@ -62,9 +75,6 @@ struct MappingConfig {
   double car_max_range_m = 2.5;
   /// Two rides whose cars' centres are this close are one elevator [m].
   double same_shaft_m = 0.75;
-  /// The barometric altitude is averaged over this long where it gives the
-  /// scans' z inside a ride [s].
-  double ride_smoothing_s = 1.0;
   /// Height of the shaft column drawn above the highest floor served [m].
   double shaft_column_height_m = 2.4;
 };
@@ -100,8 +110,9 @@ class Mapper {
   /// Floors, graph and map of what was added so far (callable again, e.g.
   /// with and without the barometer). Throws InputError when no scan could be
   /// used.
-  MapResult finish() const { return finish(config_.use_pressure); }
-  MapResult finish(bool use_pressure) const;
+  MapResult finish() const { return finish(config_.use_pressure, config_.first_pose); }
+  MapResult finish(bool use_pressure) const { return finish(use_pressure, config_.first_pose); }
+  MapResult finish(bool use_pressure, const std::optional<Eigen::Isometry3d>& first_pose) const;
 
  private:
   MappingConfig config_;

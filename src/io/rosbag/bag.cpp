@@ -343,6 +343,18 @@ bool to_scan(const sensor_msgs::PointCloud2& msg, Scan& scan, std::string& reaso
   return true;
 }
 
+// The message as M, or null when it is not one or does not deserialise.
+template <typename M>
+boost::shared_ptr<M> instantiate_or_null(const rosbag::MessageInstance& m) {
+  try {
+    return m.instantiate<M>();
+  } catch (const rosbag::BagException&) {
+    return nullptr;
+  } catch (const ros::Exception&) {
+    return nullptr;
+  }
+}
+
 }  // namespace
 
 BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
@@ -361,7 +373,9 @@ BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
     Scan scan;
     for (const rosbag::MessageInstance& m : view) {
       if (on_scan && m.getTopic() == options.scan_topic) {
-        auto cloud = m.instantiate<sensor_msgs::PointCloud2>();
+        // A message that does not deserialise (another type on the topic,
+        // damaged bytes) is skipped and counted; the rest is still read.
+        const auto cloud = instantiate_or_null<sensor_msgs::PointCloud2>(m);
         if (!cloud) {
           ++report.skipped_messages;
           continue;
@@ -385,7 +399,7 @@ BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
         ++report.scans;
         on_scan(scan);
       } else if (on_pressure && m.getTopic() == options.pressure_topic) {
-        auto fp = m.instantiate<sensor_msgs::FluidPressure>();
+        const auto fp = instantiate_or_null<sensor_msgs::FluidPressure>(m);
         if (!fp) {
           ++report.skipped_messages;
           continue;

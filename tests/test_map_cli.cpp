@@ -1,0 +1,247 @@
+// `munes map` as a user runs it: a simulated bag in, a map folder out that
+// reads back, evaluates against the ground truth and plans like the
+// simulator's ground-truth folder; bad input gets one clear line.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "munes/io/bag.hpp"
+#include "munes/io/map_folder.hpp"
+#include "munes/io/pcd.hpp"
+#include "munes/io/tum.hpp"
+#include "munes/mapping/mapper.hpp"
+#include "munes/sim/simulate.hpp"
+#include "support/run_cli.hpp"
+
+namespace {
+
+using namespace munes;
+namespace fs = std::filesystem;
+
+fs::path work_dir() {
+  static const fs::path d = [] {
+    const fs::path p =
+        fs::temp_directory_path() / ("munes_test_map_cli_" + std::to_string(::getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+  }();
+  return d;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// building1's tour (floors 1 -> 2 by stairs, back by elevator) at a coarse
+// azimuth, with the ground-truth map folder beside it.
+const fs::path& tour_run() {
+  static const fs::path dir = [] {
+    const fs::path d = work_dir() / "tour";
+    const auto r = test::run_cli(
+        "simulate -q --scenario tour --building building1 --seed 1 "
+        "--azimuth-step 0.8 --out " +
+        d.string() + " --map-out " + (d / "truth").string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    return d;
+  }();
+  return dir;
+}
+
+// The first ground-truth pose as --initial-pose takes it (the robot starts level).
+std::string initial_pose(const fs::path& run) {
+  const StampedPose p = io::read_tum((run / "groundtruth.tum").string()).poses().front();
+  const Eigen::Vector3d x = p.orientation.toRotationMatrix().col(0);
+  std::ostringstream s;
+  s.precision(12);
+  s << p.position.x() << "," << p.position.y() << "," << p.position.z() << ",0,0,"
+    << std::atan2(x.y(), x.x()) * 180 / M_PI;
+  return s.str();
+}
+
+const fs::path& tour_map() {
+  static const fs::path dir = [] {
+    const fs::path out = tour_run() / "map";
+    const auto r =
+        test::run_cli("map -q --bag " + (tour_run() / "run.bag").string() + " --out " +
+                      out.string() + " --start-floor 1 --initial-pose " + initial_pose(tour_run()));
+    EXPECT_EQ(r.code, 0) << r.out;
+    return out;
+  }();
+  return dir;
+}
+
+TEST(MapCli, WritesEveryFileAndTheyReadBack) {
+  const fs::path& d = tour_map();
+  for (const char* f : {"map.pcd", "ground.pcd", "trajectory.tum", "keyframes.tum", "floors.json",
+                        "transitions.json", "elevators.json", "stairs.json", "summary.json"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  for (const auto& entry : fs::directory_iterator(d))
+    EXPECT_NE(entry.path().extension(), ".part") << "a temporary file was left: " << entry.path();
+  const nlohmann::json summary = read_json(d / "summary.json");
+  EXPECT_EQ(summary["format"], "munes.map-summary/1");
+  EXPECT_TRUE(summary["used_pressure"].get<bool>());
+  EXPECT_EQ(summary["factors"]["altitude_difference"].get<int>(), 2);  // one per floor change
+  EXPECT_GT(summary["real_time_factor"].get<double>(), 1.0);
+
+  const io::PcdCloud cloud = io::read_pcd((d / "map.pcd").string());
+  for (const char* f : {"x", "y", "z", "intensity", "ring", "floor"})
+    EXPECT_TRUE(cloud.find(f)) << f;
+  EXPECT_EQ(cloud.size(), summary["map_points"].get<std::size_t>());
+
+  const io::MapFolder folder = io::read_map_folder(d.string());
+  ASSERT_EQ(folder.floors.size(), 2u);
+  EXPECT_EQ(folder.floors[0].index, 1);
+  EXPECT_NEAR(folder.floors[1].altitude_m, 3.64, 0.12);
+  EXPECT_NEAR(folder.floors[0].ground_z_m, 3.64,
+              0.05);  // the building's frame, from --initial-pose
+  ASSERT_EQ(folder.elevators.size(), 1u);
+  EXPECT_EQ(folder.elevators[0].floors_served, (std::vector<int>{1, 2}));
+  EXPECT_NEAR(folder.elevators[0].x, 12.3, 0.2);  // building1's E0
+  EXPECT_NEAR(folder.elevators[0].y, 4.95, 0.2);
+  ASSERT_EQ(folder.stairs.size(), 1u);
+  EXPECT_EQ(folder.stairs[0].from_floor, 1);
+  EXPECT_EQ(folder.stairs[0].to_floor, 2);
+  EXPECT_EQ(folder.trajectory.size(), summary["scans"].get<std::size_t>());
+
+  // The trajectory in evo's format, through munes eval traj.
+  const auto ate =
+      test::run_cli("eval traj --json --gt " + (tour_run() / "groundtruth.tum").string() +
+                    " --est " + (d / "trajectory.tum").string());
+  ASSERT_EQ(ate.code, 0) << ate.out;
+  EXPECT_LT(nlohmann::json::parse(ate.out)["ate"]["rmse_m"].get<double>(), 0.15);
+}
+
+// Total time and whether a ride is in an itinerary, from `plan --json`.
+std::pair<double, bool> plan(const fs::path& map, const std::string& car_floor) {
+  const auto r = test::run_cli("plan --json --map " + map.string() +
+                               " --from 1:7,8 --to 2:7,8 --elevator E0=" + car_floor);
+  EXPECT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  bool ride = false;
+  double time = 0;
+  for (const auto& leg : j["legs"]) {
+    time += leg["time_s"].get<double>();
+    for (const auto& s : leg["segments"]) ride = ride || s["mode"] == "elevator";
+  }
+  return {time, ride};
+}
+
+TEST(MapCli, PlansOnTheMappedFolderAsOnTheGroundTruth) {
+  // The paper's example: the same trip, the car waiting on one floor or the other.
+  for (const char* car : {"1", "2"}) {
+    const auto truth = plan(tour_run() / "truth", car);
+    const auto mapped = plan(tour_map(), car);
+    EXPECT_EQ(mapped.second, truth.second) << "car on floor " << car;
+    EXPECT_NEAR(mapped.first, truth.first, 0.05 * truth.first) << "car on floor " << car;
+  }
+  EXPECT_TRUE(plan(tour_run() / "truth", "1").second);   // the car at hand: ride
+  EXPECT_FALSE(plan(tour_run() / "truth", "2").second);  // the car upstairs: stairs
+}
+
+// 15 s of building1 at a coarse azimuth.
+sim::SimulationConfig short_run() {
+  sim::SimulationConfig c;
+  c.scenario = "same-floor";
+  c.seed = 3;
+  c.duration = 15;
+  c.lidar.azimuth_step_deg = 0.8;
+  return c;
+}
+
+// The short recording written to a bag by the library, `extra` on the scan topic.
+fs::path short_bag(const std::string& name, bool with_pressure,
+                   const std::function<void(io::BagWriter&)>& extra = {}) {
+  const fs::path bag = work_dir() / (name + ".bag");
+  io::BagWriter writer(bag.string());
+  const sim::SimulationConfig c = short_run();
+  sim::SimulationSink sink;
+  sink.on_scan = [&](const Scan& s) { writer.write_scan("/velodyne_points", s); };
+  if (with_pressure)
+    sink.on_pressure = [&](const PressureSample& p) { writer.write_pressure("/pressure", p); };
+  sim::simulate(sim::building_preset("building1"), c, sink);
+  if (extra) extra(writer);
+  writer.close();
+  return bag;
+}
+
+TEST(MapCli, TheBagPathAndTheInMemoryPathGiveTheSameTrajectory) {
+  const sim::SimulationConfig c = short_run();
+  mapping::Mapper mapper;
+  sim::SimulationSink sink;
+  sink.on_scan = [&](const Scan& s) { mapper.add_scan(s); };
+  sink.on_pressure = [&](const PressureSample& p) { mapper.add_pressure(p); };
+  sim::simulate(sim::building_preset("building1"), c, sink);
+  const std::vector<StampedPose> memory = mapper.finish().folder.trajectory;
+
+  const fs::path out = work_dir() / "short-map";
+  const auto r =
+      test::run_cli("map -q --bag " + short_bag("short", true).string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::vector<StampedPose> bag = io::read_tum((out / "trajectory.tum").string()).poses();
+  ASSERT_EQ(bag.size(), memory.size());
+  for (std::size_t i = 0; i < bag.size(); ++i) {
+    EXPECT_NEAR(bag[i].stamp, memory[i].stamp, 1e-6);
+    EXPECT_LT((bag[i].position - memory[i].position).norm(), 1e-4) << i;
+  }
+}
+
+TEST(MapCli, BadInputGetsOneLineAndLosesNothing) {
+  const fs::path bag = short_bag("bad", true);
+  // No scans on the topic asked for.
+  const auto no_scans = test::run_cli("map --bag " + bag.string() + " --scan-topic /none --out " +
+                                      (work_dir() / "none").string());
+  EXPECT_EQ(no_scans.code, 2);
+  EXPECT_NE(no_scans.out.find("no messages on /none"), std::string::npos) << no_scans.out;
+  EXPECT_EQ(std::count(no_scans.out.begin(), no_scans.out.end(), '\n'), 1) << no_scans.out;
+  EXPECT_FALSE(fs::exists(work_dir() / "none"));
+
+  // An existing folder is refused without --force and left alone.
+  const fs::path taken = work_dir() / "taken";
+  fs::create_directories(taken);
+  std::ofstream(taken / "notes.txt") << "mine\n";
+  const auto refused = test::run_cli("map --bag " + bag.string() + " --out " + taken.string());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.out.find("--force"), std::string::npos) << refused.out;
+  EXPECT_EQ(std::count(refused.out.begin(), refused.out.end(), '\n'), 1) << refused.out;
+  EXPECT_FALSE(fs::exists(taken / "map.pcd"));
+  const auto forced =
+      test::run_cli("map -q --force --bag " + bag.string() + " --out " + taken.string());
+  EXPECT_EQ(forced.code, 0) << forced.out;
+  EXPECT_TRUE(fs::exists(taken / "notes.txt"));
+  // --out naming the bag itself.
+  EXPECT_EQ(test::run_cli("map --bag " + bag.string() + " --out " + bag.string()).code, 2);
+  EXPECT_TRUE(fs::exists(bag));
+}
+
+TEST(MapCli, NoPressureMapsWithTheLidarAloneAndSaysSo) {
+  const fs::path bag = short_bag("no-pressure", false);
+  const fs::path out = work_dir() / "lidar-only";
+  const auto r = test::run_cli("map -q --bag " + bag.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("no messages on /pressure"), std::string::npos) << r.out;
+  const nlohmann::json summary = read_json(out / "summary.json");
+  EXPECT_FALSE(summary["used_pressure"].get<bool>());
+  ASSERT_FALSE(summary["warnings"].empty());
+  EXPECT_NE(summary["warnings"][0].get<std::string>().find("LiDAR alone"), std::string::npos);
+}
+
+TEST(MapCli, AnUnreadableMessageIsSkippedAndCounted) {
+  // A pressure message where a scan belongs cannot be read as a PointCloud2.
+  const fs::path bag = short_bag("foreign", true, [](io::BagWriter& w) {
+    w.write_pressure("/velodyne_points", {1700000020.0, 101325.0, 0.0});
+  });
+  const fs::path out = work_dir() / "foreign-map";
+  const auto r = test::run_cli("map -q --bag " + bag.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("1 corrupt or unreadable messages skipped"), std::string::npos) << r.out;
+  EXPECT_EQ(read_json(out / "summary.json")["skipped_messages"].get<int>(), 1);
+}
+
+}  // namespace
