@@ -2,13 +2,17 @@
 // reads back, evaluates against the ground truth and plans like the
 // simulator's ground-truth folder; bad input gets one clear line.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "munes/io/bag.hpp"
 #include "munes/io/map_folder.hpp"
@@ -230,6 +234,33 @@ TEST(MapCli, NoPressureMapsWithTheLidarAloneAndSaysSo) {
   EXPECT_FALSE(summary["used_pressure"].get<bool>());
   ASSERT_FALSE(summary["warnings"].empty());
   EXPECT_NE(summary["warnings"][0].get<std::string>().find("LiDAR alone"), std::string::npos);
+}
+
+TEST(MapCli, AnInterruptedRunWritesWhatWasMapped) {
+  const fs::path out = work_dir() / "interrupted";
+  const std::string bag = (tour_run() / "run.bag").string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stderr);
+    execl(MUNES_CLI, MUNES_CLI, "map", "-q", "--bag", bag.c_str(), "--out", out.c_str(), nullptr);
+    _exit(127);
+  }
+  // Long enough to have mapped some scans, well short of the whole tour.
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the signal";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const nlohmann::json summary = read_json(out / "summary.json");
+  EXPECT_TRUE(summary["interrupted"].get<bool>());
+  EXPECT_GT(summary["scans"].get<int>(), 0);
+  EXPECT_EQ(io::read_tum((out / "trajectory.tum").string()).poses().size(),
+            summary["scans"].get<std::size_t>());
+  for (const auto& entry : fs::directory_iterator(out))
+    EXPECT_NE(entry.path().extension(), ".part") << entry.path();
 }
 
 TEST(MapCli, AnUnreadableMessageIsSkippedAndCounted) {

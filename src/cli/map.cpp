@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "bag_stream.hpp"
 #include "commands.hpp"
 #include "mount.hpp"
 #include "munes/core/error.hpp"
@@ -21,10 +22,6 @@ namespace fs = std::filesystem;
 
 volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void on_interrupt(int) { g_interrupted = 1; }
-
-// Thrown through the bag reader (not a std::exception, so it passes its
-// error translation) to stop reading and map what came so far.
-struct Interrupted {};
 
 void check_output_folder(const MapOptions& o) {
   std::error_code ec;
@@ -62,7 +59,8 @@ nlohmann::json summary_json(const mapping::MapResult& r, double wall_s, double r
             {"prior", s.factors.prior},
             {"on_floor", s.factors.on_floor},
             {"altitude_difference", s.factors.altitude_difference},
-            {"altitude", s.factors.altitude}}},
+            {"altitude", s.factors.altitude},
+            {"heading", s.factors.heading}}},
           {"optimisation",
            {{"iterations", s.optimisation.iterations},
             {"initial_cost", s.optimisation.initial_cost},
@@ -107,24 +105,26 @@ int run_map(const MapOptions& o) {
   g_interrupted = 0;
   auto previous_int = std::signal(SIGINT, on_interrupt);
   auto previous_term = std::signal(SIGTERM, on_interrupt);
-  io::BagReadReport report;
   bool interrupted = false;
-  try {
-    report = io::read_bag(
-        o.bag, options,
-        [&](const Scan& scan) {
-          if (g_interrupted) throw Interrupted{};
-          mapper.add_scan(scan);
-          const std::size_t done = mapper.scans();
-          if (progress && (done % 50 == 0 || done == expected))
-            std::fprintf(stderr, "\rmap: scan %zu / %llu", done,
-                         static_cast<unsigned long long>(expected));
-        },
-        o.no_pressure ? std::function<void(const PressureSample&)>()
-                      : [&](const PressureSample& p) { mapper.add_pressure(p); });
-  } catch (const Interrupted&) {
-    interrupted = true;
+  BagStream stream(o.bag, options, !o.no_pressure);
+  BagStream::Item item;
+  while (stream.next(&item)) {
+    if (g_interrupted) {
+      stream.stop();
+      interrupted = true;
+      break;
+    }
+    if (const auto* p = std::get_if<PressureSample>(&item)) {
+      mapper.add_pressure(*p);
+      continue;
+    }
+    mapper.add_scan(std::get<Scan>(item));
+    const std::size_t done = mapper.scans();
+    if (progress && (done % 50 == 0 || done == expected))
+      std::fprintf(stderr, "\rmap: scan %zu / %llu", done,
+                   static_cast<unsigned long long>(expected));
   }
+  const io::BagReadReport report = stream.report();
   std::signal(SIGINT, previous_int);
   std::signal(SIGTERM, previous_term);
   if (progress) std::fprintf(stderr, "\n");

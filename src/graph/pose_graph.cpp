@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -84,6 +85,27 @@ struct AbsoluteError {
   }
 };
 
+double scalar(double v) { return v; }
+template <typename J>
+double scalar(const J& jet) {
+  return jet.a;
+}
+
+struct HeadingError {
+  double yaw, sigma;
+  template <typename T>
+  bool operator()(const T* q, T* residual) const {
+    using std::atan2;
+    // x y z w: the yaw of the rotated x axis.
+    const T heading =
+        atan2(T(2) * (q[3] * q[2] + q[0] * q[1]), T(1) - T(2) * (q[1] * q[1] + q[2] * q[2]));
+    T d = heading - T(yaw);
+    d -= T(2 * M_PI * std::round(scalar(d) / (2 * M_PI)));  // the turn, a constant
+    residual[0] = d / T(sigma);
+    return true;
+  }
+};
+
 void check_sigma(double sigma) {
   if (!(sigma > 0) || !std::isfinite(sigma))
     throw std::invalid_argument("pose graph: a sigma must be positive and finite");
@@ -146,6 +168,13 @@ void PoseGraph::add_altitude(std::size_t i, double z_m, double sigma_m) {
   ++counts_.altitude;
 }
 
+void PoseGraph::add_heading(std::size_t i, double yaw_rad, double sigma_rad) {
+  check_node(i), check_sigma(sigma_rad);
+  if (!std::isfinite(yaw_rad)) throw std::invalid_argument("pose graph: a heading must be finite");
+  headings_.push_back({i, yaw_rad, sigma_rad});
+  ++counts_.heading;
+}
+
 OptimizeReport PoseGraph::optimize(int max_iterations) {
   // The problem is built anew from the stored factors: nodes may have been
   // added since the last call, and no factor is ever added twice.
@@ -178,6 +207,11 @@ OptimizeReport PoseGraph::optimize(int max_iterations) {
     problem.AddResidualBlock(
         new ceres::AutoDiffCostFunction<AbsoluteError, 1, 3>(new AbsoluteError{a.z, a.sigma}),
         nullptr, nodes_[a.i].t);
+
+  for (const Heading& h : headings_)
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<HeadingError, 1, 4>(new HeadingError{h.yaw, h.sigma}),
+        new ceres::HuberLoss(2.0), nodes_[h.i].q);
 
   ceres::Solver::Options options;
   options.max_num_iterations = max_iterations;

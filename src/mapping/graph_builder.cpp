@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "munes/mapping/wall_direction.hpp"
+
 namespace munes::mapping {
 namespace {
 
@@ -11,6 +13,34 @@ bool overlaps(double a0, double a1, double b0, double b1) { return a0 <= b1 && b
 double median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
+}
+
+double yaw_of(const Eigen::Isometry3d& T) {
+  const Eigen::Vector3d x = T.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+// The building's wall direction from the first keyframes that saw one (the
+// odometry has drifted least there), then each keyframe's heading error as
+// its walls' turn from that direction.
+void add_wall_headings(graph::PoseGraph& g, const std::vector<KeyframeRecord>& keyframes,
+                       const GraphConfig& c, const Eigen::Isometry3d& origin) {
+  double s = 0, co = 0;
+  int n = 0;
+  for (const KeyframeRecord& k : keyframes) {
+    if (n >= c.heading_reference_keyframes) break;
+    if (std::isnan(k.wall_angle)) continue;
+    s += std::sin(4 * k.wall_angle), co += std::cos(4 * k.wall_angle);
+    ++n;
+  }
+  if (n == 0) return;
+  const double reference = std::atan2(s, co) / 4;
+  for (std::size_t k = 0; k < keyframes.size(); ++k) {
+    if (std::isnan(keyframes[k].wall_angle)) continue;
+    const double error = quarter_turn_difference(keyframes[k].wall_angle, reference);
+    if (std::abs(error) > c.heading_gate_rad) continue;
+    g.add_heading(k, yaw_of(origin * keyframes[k].odometry) - error, c.heading_sigma_rad);
+  }
 }
 
 }  // namespace
@@ -111,6 +141,8 @@ BuiltGraph build_graph(const std::vector<KeyframeRecord>& keyframes,
     if (places[k].on_floor)
       g.add_on_floor(k, out.floor_variable.at(places[k].floor), sensor_height_m, c.on_floor_sigma_m,
                      /*robust=*/true);
+
+  if (c.wall_heading) add_wall_headings(g, keyframes, c, origin);
 
   // Each floor change's barometric dz once, between the last keyframe before
   // it and the first after: a ride's alone decides its z; on stairs it is

@@ -53,15 +53,54 @@ baro::FloorTrack lidar_floor_track(const std::vector<ScanRecord>& scans,
   return track;
 }
 
+// The car's movement as the barometer saw it: its speed, the fastest vertical
+// speed (over +-half_window_s) in the ride's direction, and its middle, of
+// the longest run of samples at least half as fast. Door pulses and the
+// shaft's offset as the doors close move the altitude by a fraction of a
+// storey, slowly. None (NaN) when nothing moved at a lift's pace.
+struct CarMovement {
+  double middle = std::numeric_limits<double>::quiet_NaN();
+  double speed_mps = 0;
+};
+CarMovement car_movement(const baro::Transition& ride,
+                         const std::vector<baro::AltitudeSample>& altitudes, double half_window_s) {
+  constexpr double kLiftPace = 0.3;  // [m/s] stairs are climbed at 0.15-0.35 m/s
+  std::vector<baro::AltitudeSample> window;
+  for (const baro::AltitudeSample& a : altitudes)
+    if (a.stamp >= ride.t_start - half_window_s && a.stamp <= ride.t_end + half_window_s)
+      window.push_back(a);
+  const std::vector<baro::AltitudeSample> v = baro::vertical_speed(window, half_window_s);
+  const double sign = ride.dz_m > 0 ? 1.0 : -1.0;
+  CarMovement out;
+  for (const baro::AltitudeSample& s : v)
+    out.speed_mps = std::max(out.speed_mps, sign * s.altitude_m);
+  if (out.speed_mps < kLiftPace) return {};
+  double best = -1;
+  for (std::size_t i = 0; i < v.size();) {
+    if (!(sign * v[i].altitude_m >= 0.5 * out.speed_mps)) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j + 1 < v.size() && sign * v[j + 1].altitude_m >= 0.5 * out.speed_mps) ++j;
+    if (v[j].stamp - v[i].stamp > best)
+      best = v[j].stamp - v[i].stamp, out.middle = 0.5 * (v[i].stamp + v[j].stamp);
+    i = j + 1;
+  }
+  return out;
+}
+
 // Inside a ride the LiDAR is blind to z: the scans between the keyframes
 // either side of it move from the one's z to the other's (the graph holds
-// the ride's dz) at a constant speed, over the ramp the barometer's
-// movement core gives (25 to 75 % of the change is half the ramp), shifted
-// back by `lag_s` (Eq. 1's trailing mean lags by half its window). The
-// pressure in a car is the shaft's and pulses with the doors, so its own
-// profile would put the robot metres off while the car stands at a floor.
+// the ride's dz) at the car's speed, centred on its movement as the
+// barometer saw it (car_movement), shifted back by `lag_s` (Eq. 1's trailing
+// mean lags by half its window). The pressure in a car is the shaft's and pulses with the
+// doors, so its own profile would put the robot metres off while the car
+// stands at a floor. Where no movement at a lift's pace shows, over the
+// movement's core (25 to 75 % of the change is half the ramp).
 void ride_heights(const baro::Transition& ride, const std::vector<KeyframeRecord>& keyframes,
-                  const std::vector<double>& stamps, double lag_s,
+                  const std::vector<double>& stamps,
+                  const std::vector<baro::AltitudeSample>& altitudes, double lag_s,
                   std::vector<Eigen::Isometry3d>& poses) {
   std::size_t a = stamps.size(), b = stamps.size();
   for (const KeyframeRecord& k : keyframes) {
@@ -69,8 +108,14 @@ void ride_heights(const baro::Transition& ride, const std::vector<KeyframeRecord
     if (k.stamp >= ride.t_end && b == stamps.size()) b = k.scan;
   }
   if (a >= stamps.size() || b >= stamps.size() || b <= a + 1) return;
-  const double centre = 0.5 * (ride.t_motion_start + ride.t_motion_end) - lag_s;
-  const double half = std::max(ride.t_motion_end - ride.t_motion_start, 0.1);
+  double centre = 0.5 * (ride.t_motion_start + ride.t_motion_end);
+  double half = std::max(ride.t_motion_end - ride.t_motion_start, 0.1);
+  const CarMovement car = car_movement(ride, altitudes, 1.5);
+  if (std::isfinite(car.middle)) {
+    centre = car.middle;
+    half = 0.5 * std::abs(ride.dz_m) / car.speed_mps;
+  }
+  centre -= lag_s;
   const double za = poses[a].translation().z(), zb = poses[b].translation().z();
   for (std::size_t i = a + 1; i < b; ++i) {
     const double share = std::clamp((stamps[i] - (centre - half)) / (2 * half), 0.0, 1.0);
@@ -99,9 +144,14 @@ void Mapper::add_scan(const Scan& scan) {
     r.failed = step.quality.failed;
     if (step.enclosed) r.has_footprint = car_footprint(scan, config_.car_max_range_m, &r.footprint);
     scans_.push_back(r);
-    for (odometry::Keyframe& k : odometry_.take_keyframes())
-      keyframes_.push_back(
-          {k.stamp, k.pose, scans_.size() - 1, downsample(k.scan, config_.keyframe_voxel_m)});
+    for (odometry::Keyframe& k : odometry_.take_keyframes()) {
+      KeyframeRecord record{k.stamp, k.pose, scans_.size() - 1,
+                            downsample(k.scan, config_.keyframe_voxel_m)};
+      const WallDirection wall =
+          wall_direction(odometry_.local_map(), k.pose.translation(), config_.walls);
+      if (wall.valid) record.wall_angle = wall.angle_rad;
+      keyframes_.push_back(std::move(record));
+    }
   }
   odometry_s_ += seconds_since(t0);
 }
@@ -132,11 +182,14 @@ MapResult Mapper::finish(bool use_pressure,
                            " gaps in the pressure stream were bridged");
 
   // Floors and transitions.
+  std::vector<baro::AltitudeSample> altitudes;
   if (use_pressure) {
     baro::BaroOptions options = config_.baro;
     options.scan_cues = cues_.cues();
     options.scan_cue_config = config_.scan_cues;
-    out.track = baro::process_pressure(pressure_, options).track;
+    baro::BaroResult baro = baro::process_pressure(pressure_, options);
+    out.track = std::move(baro.track);
+    altitudes = std::move(baro.altitudes);
   } else {
     out.track = lidar_floor_track(scans_, cues_.cues(), config_);
   }
@@ -169,8 +222,8 @@ MapResult Mapper::finish(bool use_pressure,
   if (use_pressure)
     for (const baro::Transition& t : out.track.transitions)
       if (t.kind == transit::TransitionKind::kElevator)
-        ride_heights(t, keyframes_, scan_stamps, 0.5 * config_.baro.altimeter.max_window_s,
-                     scan_poses);
+        ride_heights(t, keyframes_, scan_stamps, altitudes,
+                     0.5 * config_.baro.altimeter.max_window_s, scan_poses);
 
   // Floors' ground levels; keyframes in a transition take the floor nearest their feet.
   std::map<int, double> ground_z;

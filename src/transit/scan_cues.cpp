@@ -34,11 +34,35 @@ std::vector<float> ring_quantiles(const Scan& scan, const ScanCueConfig& cfg) {
   for (int r = 0; r < kRings; ++r) {
     std::vector<float>& v = ranges[r];
     if (v.size() < cfg.min_ring_points) continue;
-    std::sort(v.begin(), v.end());
-    for (int q = 0; q < kQuantiles; ++q)
-      out[r * kQuantiles + q] = v[(q + 1) * (v.size() - 1) / (kQuantiles + 1)];
+    // Order statistics in turn, each search on what lies above the last
+    // (a tenth of a full sort's work; the same values).
+    auto from = v.begin();
+    for (int q = 0; q < kQuantiles; ++q) {
+      const auto at =
+          v.begin() + static_cast<std::ptrdiff_t>((q + 1) * (v.size() - 1) / (kQuantiles + 1));
+      std::nth_element(from, at, v.end());
+      out[r * kQuantiles + q] = *at;
+      from = at;
+    }
   }
   return out;
+}
+
+// atan2 within 1e-5 rad (a minimax polynomial on [0, 1] and the octants):
+// a sector's median does not need more, and a scan has 30,000 points.
+double fast_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double hi = std::max(ax, ay), lo = std::min(ax, ay);
+  if (hi == 0) return 0;
+  const double a = lo / hi, a2 = a * a;
+  double r =
+      ((((-0.0117212 * a2 + 0.05265332) * a2 - 0.11643287) * a2 + 0.19354346) * a2 - 0.33262347) *
+          a2 +
+      0.99997726;
+  r *= a;
+  if (ay > ax) r = M_PI / 2 - r;
+  if (x < 0) r = M_PI - r;
+  return y < 0 ? -r : r;
 }
 
 double mean_abs_difference(const std::vector<float>& a, const std::vector<float>& b) {
@@ -57,9 +81,9 @@ double enclosure_extent(const Scan& scan, const ScanCueConfig& cfg) {
   for (const PointXYZIRT& p : scan.points) {
     const double r2 = double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z;
     if (!valid_range(r2, cfg.enclosure)) continue;
-    const double az = std::atan2(p.y, p.x) + M_PI;  // 0 .. 2 pi
-    const int s = std::min(n - 1, static_cast<int>(az / (2 * M_PI) * n));
-    horizontal[s].push_back(std::hypot(p.x, p.y));
+    const double az = fast_atan2(p.y, p.x) + M_PI;  // 0 .. 2 pi
+    const int s = std::clamp(static_cast<int>(az / (2 * M_PI) * n), 0, n - 1);
+    horizontal[s].push_back(std::sqrt(float(p.x) * p.x + float(p.y) * p.y));
   }
   double extent = 0;
   int counted = 0;

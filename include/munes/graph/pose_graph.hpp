@@ -23,6 +23,7 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 /// How many factors of each kind the graph holds.
 struct FactorCounts {
   std::size_t relative = 0, prior = 0, on_floor = 0, altitude_difference = 0, altitude = 0;
+  std::size_t heading = 0;
 };
 
 struct OptimizeReport {
@@ -51,6 +52,9 @@ class PoseGraph {
   /// z_j - z_i = dz_m.
   void add_altitude_difference(std::size_t i, std::size_t j, double dz_m, double sigma_m);
   void add_altitude(std::size_t i, double z_m, double sigma_m);
+  /// Node i's heading (the yaw of its x axis) is `yaw_rad`; Huber beyond 2
+  /// sigma (the walls around it may not be the building's).
+  void add_heading(std::size_t i, double yaw_rad, double sigma_rad);
 
   /// Levenberg-Marquardt over the whole graph, from the current estimate.
   OptimizeReport optimize(int max_iterations = 50);
@@ -92,6 +96,10 @@ class PoseGraph {
     std::size_t i = 0;
     double z = 0, sigma = 0;
   };
+  struct Heading {
+    std::size_t i = 0;
+    double yaw = 0, sigma = 0;
+  };
   void check_node(std::size_t i) const;
 
   std::vector<Node> nodes_;
@@ -101,6 +109,7 @@ class PoseGraph {
   std::vector<OnFloor> on_floor_;
   std::vector<Difference> differences_;
   std::vector<Absolute> absolute_;
+  std::vector<Heading> headings_;
   FactorCounts counts_;
 };
 

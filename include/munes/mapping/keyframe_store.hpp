@@ -4,6 +4,7 @@
 // cloud, downsampled so that an hour of recording fits in memory).
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "munes/core/types.hpp"
@@ -41,6 +42,9 @@ struct KeyframeRecord {
   Eigen::Isometry3d odometry = Eigen::Isometry3d::Identity();
   std::size_t scan = 0;  ///< index of its scan in the records
   std::vector<LocalPoint> points;
+  /// The walls' direction modulo 90 deg in the odometry's local map there
+  /// (wall_direction.hpp) [rad]; NaN where no dominant direction was seen.
+  double wall_angle = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One point per `voxel_m` cube (the first), in the scan's order.

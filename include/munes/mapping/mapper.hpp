@@ -14,6 +14,7 @@
 #include "munes/graph/pose_graph.hpp"
 #include "munes/io/map_folder.hpp"
 #include "munes/mapping/keyframe_store.hpp"
+#include "munes/mapping/wall_direction.hpp"
 #include "munes/odometry/lidar_odometry.hpp"
 #include "munes/transit/scan_cues.hpp"
 
@@ -53,6 +54,17 @@ struct GraphConfig {
   /// The same on stairs (0.06-0.14 m errors there, stairwell pressurisation);
   /// the LiDAR's chain over a flight is of the same order. 0: not used [m].
   double stairs_dz_sigma_m = 0.10;
+  /// The walls of a building run in the same few directions on every floor:
+  /// each keyframe's heading is held to where its local map's walls line up
+  /// with those of the first `heading_reference_keyframes` (modulo 90 deg,
+  /// Huber), within `heading_gate_rad` of them (beyond, the walls there are
+  /// not the building's main ones). The direction is good to ~0.1 deg over
+  /// a few hundred wall points; the odometry drifts ~0.5 deg a flight of
+  /// stairs or a ride. false: no such factor.
+  bool wall_heading = true;
+  double heading_sigma_rad = 0.2 * 3.14159265358979 / 180;
+  double heading_gate_rad = 5.0 * 3.14159265358979 / 180;
+  int heading_reference_keyframes = 20;
   double prior_sigma = 1e-4;  ///< on the first keyframe [rad], [m]
   int max_iterations = 50;
 };
@@ -61,6 +73,7 @@ struct MappingConfig {
   odometry::OdometryConfig odometry;
   baro::BaroOptions baro;  ///< scan_cues are filled by the mapper
   transit::ScanCueConfig scan_cues;
+  WallDirectionConfig walls;
   GraphConfig graph;
   /// The first scan's sensor pose in the map frame (a start pose known in a
   /// building's frame); none: the odometry's frame, gravity-aligned, the

@@ -99,6 +99,12 @@ class LocalMap {
   std::size_t size() const { return points_; }
   std::size_t voxels() const { return voxels_.size(); }
   std::vector<MapPoint> points() const;  ///< a copy, for tests and diagnosis
+  /// Calls f(position, normal) for every point that has a plane.
+  template <typename F>
+  void for_each_plane(F&& f) const {
+    for (const Voxel& v : voxels_)
+      for (std::size_t i = 0; i < v.planes.size(); ++i) f(v.plane_positions[i], v.planes[i].normal);
+  }
   void clear();
   const LocalMapConfig& config() const { return config_; }
 
