@@ -131,3 +131,25 @@ TEST(CorrectedPoses, KeyframeCorrectionsAreInterpolatedBetweenAndHeldOutside) {
   const Eigen::Isometry3d after = pose(0, 0, 0.2, 0.2) * pose(3, 0, 0, 0);
   EXPECT_LT((out[2].translation() - after.translation()).norm(), 1e-12);
 }
+
+TEST(PoseGraph, AHeadingFactorTurnsTheYawAndNothingElse) {
+  // A node whose odometry prior says yaw 0.40 rad and the walls 0.41 rad:
+  // the heading ends between them by their weights, roll, pitch and the
+  // position unchanged.
+  const Eigen::Isometry3d a = pose(2, 3, 1.0, 0.40, 0.02, -0.01);
+  PoseGraph g;
+  g.add_node(0, a);
+  const double prior_sigma = 0.01, heading_sigma = 0.01;
+  g.add_prior(0, a, information(1 / (prior_sigma * prior_sigma), 1e6));
+  g.add_heading(0, 0.41 + 2 * M_PI, heading_sigma);  // a whole turn apart is the same heading
+  EXPECT_EQ(g.counts().heading, 1u);
+  g.optimize();
+  const Eigen::Isometry3d b = g.pose(0);
+  const Eigen::Vector3d x = b.linear().col(0);
+  EXPECT_NEAR(std::atan2(x.y(), x.x()), 0.405, 2e-4);
+  EXPECT_LT((b.translation() - a.translation()).norm(), 1e-9);
+  // Roll and pitch: the z axis tilts as before.
+  EXPECT_LT((b.linear().col(2) - a.linear().col(2)).norm(), 2e-4);
+  EXPECT_THROW(g.add_heading(0, std::nan(""), 0.01), std::invalid_argument);
+  EXPECT_THROW(g.add_heading(3, 0.0, 0.01), std::out_of_range);
+}

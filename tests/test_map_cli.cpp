@@ -161,14 +161,19 @@ sim::SimulationConfig short_run() {
 
 // The short recording written to a bag by the library, `extra` on the scan topic.
 fs::path short_bag(const std::string& name, bool with_pressure,
-                   const std::function<void(io::BagWriter&)>& extra = {}) {
+                   const std::function<void(io::BagWriter&)>& extra = {},
+                   double pressure_gap_from_s = -1) {
   const fs::path bag = work_dir() / (name + ".bag");
   io::BagWriter writer(bag.string());
   const sim::SimulationConfig c = short_run();
   sim::SimulationSink sink;
   sink.on_scan = [&](const Scan& s) { writer.write_scan("/velodyne_points", s); };
   if (with_pressure)
-    sink.on_pressure = [&](const PressureSample& p) { writer.write_pressure("/pressure", p); };
+    sink.on_pressure = [&](const PressureSample& p) {
+      const double t = p.stamp - c.epoch;
+      if (pressure_gap_from_s < 0 || t < pressure_gap_from_s || t >= pressure_gap_from_s + 4)
+        writer.write_pressure("/pressure", p);
+    };
   sim::simulate(sim::building_preset("building1"), c, sink);
   if (extra) extra(writer);
   writer.close();
@@ -261,6 +266,18 @@ TEST(MapCli, AnInterruptedRunWritesWhatWasMapped) {
             summary["scans"].get<std::size_t>());
   for (const auto& entry : fs::directory_iterator(out))
     EXPECT_NE(entry.path().extension(), ".part") << entry.path();
+}
+
+TEST(MapCli, APressureGapIsBridgedAndCounted) {
+  const fs::path bag = short_bag("gap", true, {}, 6.0);  // 4 s without the barometer
+  const fs::path out = work_dir() / "gap-map";
+  const auto r = test::run_cli("map -q --bag " + bag.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("1 gaps in the pressure stream were bridged"), std::string::npos) << r.out;
+  const nlohmann::json summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary["pressure_gaps"].get<int>(), 1);
+  EXPECT_TRUE(summary["used_pressure"].get<bool>());
+  EXPECT_EQ(io::read_map_folder(out.string()).floors.size(), 1u);  // no floor change made up
 }
 
 TEST(MapCli, AnUnreadableMessageIsSkippedAndCounted) {

@@ -9,6 +9,7 @@
 #include "munes/mapping/graph_builder.hpp"
 #include "munes/mapping/map_objects.hpp"
 #include "munes/mapping/mapper.hpp"
+#include "munes/mapping/wall_direction.hpp"
 #include "munes/sim/geometry.hpp"
 #include "munes/sim/raycast.hpp"
 #include "support/still_scan.hpp"
@@ -178,6 +179,75 @@ TEST(Mapper, AStairsRunKeepsItsFloorsParallelAndFlat) {
   EXPECT_LT(m.munes.max_tilt_deg, 0.2);
   EXPECT_LT(m.munes.max_ground_std_m, 0.04);
   EXPECT_EQ(m.lidar_only.floors, 2u);  // the LiDAR sees stairs
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Mapper, TwoRidesInOneCampusShaftAreOneElevatorWithTheFloorsTheyServed) {
+  // Up one floor in E0, a walk, then down to the basement in the same car.
+  const sim::BuildingSpec campus = sim::building_preset("campus");
+  sim::SimulationConfig cfg;
+  cfg.route = sim::parse_route_yaml(R"(
+start: {floor: 0, x: 20.3, y: 8.0, yaw_deg: 90}
+steps:
+  - elevator: {to: 1, via: E0}
+  - walk: [27.0, 8.0]
+  - walk: [20.3, 8.0]
+  - elevator: {to: -1, via: E0}
+  - walk: [26.0, 8.0]
+)");
+  cfg.seed = 2;
+  cfg.lidar.azimuth_step_deg = 1.0;
+  mapping::MappingConfig mc;
+  mc.baro.start_floor = 0;
+  mapping::Mapper mapper(mc);
+  sim::SimulationSink sink;
+  sink.on_scan = [&](const Scan& s) { mapper.add_scan(s); };
+  sink.on_pressure = [&](const PressureSample& p) { mapper.add_pressure(p); };
+  sim::simulate(campus, cfg, sink);
+  const io::MapFolder f = mapper.finish().folder;
+  ASSERT_EQ(f.floors.size(), 3u);
+  ASSERT_EQ(f.elevators.size(), 1u);
+  const io::MapElevator& e = f.elevators[0];
+  EXPECT_EQ(e.floors_served, (std::vector<int>{-1, 0, 1}));
+  ASSERT_EQ(e.rides.size(), 2u);
+  EXPECT_EQ(e.rides[0].from_floor, 0);
+  EXPECT_EQ(e.rides[0].to_floor, 1);
+  EXPECT_EQ(e.rides[1].to_floor, -1);
+  ASSERT_EQ(e.floor_z.size(), 3u);
+  // Campus storeys are 4 m; each ride's height is the barometer's alone
+  // (0.07-0.12 m errors a storey on simulated runs, more over two).
+  EXPECT_NEAR(e.floor_z[2] - e.floor_z[1], 4.0, 0.25);
+  EXPECT_NEAR(e.floor_z[2] - e.floor_z[0], 8.0, 0.35);
+  // The car is 1.6 x 1.4 m (either way round: its yaw is modulo 90 deg).
+  EXPECT_NEAR(std::max(e.width_m, e.depth_m), 1.6, 0.15);
+  EXPECT_NEAR(std::min(e.width_m, e.depth_m), 1.4, 0.15);
+  EXPECT_TRUE(f.stairs.empty());
+}
+
+TEST(WallDirection, TheWallsOfARotatedRoomGiveItsTurnModulo90) {
+  // A 6 x 4 m room turned 23 deg, seen from inside: its walls' normals are at
+  // 23 deg modulo 90 whichever wall.
+  const double turn = 23 * M_PI / 180;
+  odometry::LocalMap map;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::vector<Eigen::Vector3d> points;
+  for (double z = -1.0; z <= 1.0; z += 0.05)
+    for (double a = -1; a <= 1; a += 0.01) {
+      points.push_back(R * Eigen::Vector3d(3 * a, 2, z));
+      points.push_back(R * Eigen::Vector3d(3 * a, -2, z));
+      points.push_back(R * Eigen::Vector3d(3, 2 * a, z));
+      points.push_back(R * Eigen::Vector3d(-3, 2 * a, z));
+    }
+  map.update(points, Eigen::Vector3d::Zero());
+  const mapping::WallDirection w = mapping::wall_direction(map, Eigen::Vector3d::Zero());
+  ASSERT_TRUE(w.valid);
+  EXPECT_NEAR(mapping::quarter_turn_difference(w.angle_rad, turn), 0.0, 0.1 * M_PI / 180);
+  EXPECT_GT(w.strength, 0.9);
+  EXPECT_NEAR(mapping::quarter_turn_difference(0.1, 0.1 + M_PI / 2), 0.0, 1e-12);
+  EXPECT_NEAR(mapping::quarter_turn_difference(0.3, 0.1 - M_PI / 2), 0.2, 1e-12);
 }
 
 }  // namespace
