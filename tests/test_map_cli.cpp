@@ -93,6 +93,7 @@ TEST(MapCli, WritesEveryFileAndTheyReadBack) {
   EXPECT_TRUE(summary["used_pressure"].get<bool>());
   EXPECT_EQ(summary["factors"]["altitude_difference"].get<int>(), 2);  // one per floor change
   EXPECT_GT(summary["real_time_factor"].get<double>(), 1.0);
+  EXPECT_NEAR(summary["sensor_height_m"].get<double>(), 0.75, 0.02);  // the simulator's mount
 
   const io::PcdCloud cloud = io::read_pcd((d / "map.pcd").string());
   for (const char* f : {"x", "y", "z", "intensity", "ring", "floor"})

@@ -123,6 +123,18 @@ void ride_heights(const baro::Transition& ride, const std::vector<KeyframeRecord
   }
 }
 
+// The sensor's height above the floor: the median over the keyframes that
+// saw the floor under them (one scan's ground fit can miss it: a start beside
+// a wall, on a small patch); `fallback` when none did.
+double sensor_height(const std::vector<KeyframeRecord>& keyframes, double fallback) {
+  std::vector<double> h;
+  for (const KeyframeRecord& k : keyframes)
+    if (std::isfinite(k.height_above_floor)) h.push_back(k.height_above_floor);
+  if (h.empty()) return fallback;
+  std::nth_element(h.begin(), h.begin() + h.size() / 2, h.end());
+  return h[h.size() / 2];
+}
+
 }  // namespace
 
 Mapper::Mapper(MappingConfig config, std::function<void(const std::string&)> warn)
@@ -150,6 +162,7 @@ void Mapper::add_scan(const Scan& scan) {
       const WallDirection wall =
           wall_direction(odometry_.local_map(), k.pose.translation(), config_.walls);
       if (wall.valid) record.wall_angle = wall.angle_rad;
+      record.height_above_floor = floor_below(k.scan, k.pose.linear(), config_.max_ground_ring);
       keyframes_.push_back(std::move(record));
     }
   }
@@ -170,7 +183,7 @@ MapResult Mapper::finish(bool use_pressure,
   sum.keyframes = keyframes_.size();
   sum.pressure_samples = pressure_.size();
   sum.pressure_gaps = count_gaps(pressure_);
-  sum.sensor_height_m = odometry_.sensor_height();
+  sum.sensor_height_m = sensor_height(keyframes_, odometry_.sensor_height());
   sum.odometry_s = odometry_s_;
   if (use_pressure && pressure_.size() < 2) {
     sum.warnings.push_back("no pressure samples: the map uses the LiDAR alone (no elevator rides)");

@@ -45,7 +45,15 @@ struct KeyframeRecord {
   /// The walls' direction modulo 90 deg in the odometry's local map there
   /// (wall_direction.hpp) [rad]; NaN where no dominant direction was seen.
   double wall_angle = std::numeric_limits<double>::quiet_NaN();
+  /// Height of the sensor above the floor under it (floor_below) [m]; NaN: not seen.
+  double height_above_floor = std::numeric_limits<double>::quiet_NaN();
 };
+
+/// How far the floor lies below the sensor: the densest 2 cm level of the
+/// ground rings' returns (0..max_ground_ring) within `radius_m`, levelled by
+/// `attitude` [m]; NaN with fewer than 50 such returns.
+double floor_below(const Scan& scan, const Eigen::Matrix3d& attitude, int max_ground_ring,
+                   double radius_m = 4.0);
 
 /// One point per `voxel_m` cube (the first), in the scan's order.
 std::vector<LocalPoint> downsample(const Scan& scan, double voxel_m);
