@@ -51,9 +51,11 @@ struct KeyframeRecord {
 
 /// How far the floor lies below the sensor: the densest 2 cm level of the
 /// ground rings' returns (0..max_ground_ring) within `radius_m`, levelled by
-/// `attitude` [m]; NaN with fewer than 50 such returns.
+/// `attitude` [m]; NaN with fewer than 50 such returns. A VLP-16's lowest ring
+/// (-15 deg) meets the floor 3.7 times the sensor's height away: 8 m covers
+/// sensors up to 2 m high.
 double floor_below(const Scan& scan, const Eigen::Matrix3d& attitude, int max_ground_ring,
-                   double radius_m = 4.0);
+                   double radius_m = 8.0);
 
 /// One point per `voxel_m` cube (the first), in the scan's order.
 std::vector<LocalPoint> downsample(const Scan& scan, double voxel_m);
