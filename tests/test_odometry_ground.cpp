@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "munes/odometry/ground_plane.hpp"
+#include "munes/odometry/lidar_odometry.hpp"
 #include "munes/odometry/local_map.hpp"
 #include "munes/odometry/preprocessing.hpp"
 #include "munes/odometry/registration.hpp"
@@ -175,4 +176,46 @@ TEST(GroundPlane, FindsTheFloorBesideAStairwell) {
       });
   EXPECT_GE(scans, 16);
   EXPECT_GE(found, scans * 3 / 4) << found << " of " << scans;
+}
+
+TEST(GroundPlane, ATiltSearchFindsTheFloorUnderAMountPitchedTenDegrees) {
+  // The level search's candidates lie 1.2 m +- 2 m below a sensor pitched 10
+  // deg over 12 m; the tilt search finds the floor and its normal.
+  const sim::RayCaster room = test::box_scene(12, 8, 0.2);
+  const Eigen::Isometry3d at = Eigen::Translation3d(6, 4, 1.2) *
+                               Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitY());
+  const Scan scan = test::still_scan(room, at, 0.01, 0.4, 3);
+  std::vector<Eigen::Vector3d> points;
+  for (const PointXYZIRT& p : scan.points) points.emplace_back(p.x, p.y, p.z);
+  EXPECT_FALSE(fit_ground_plane(points, Eigen::Matrix3d::Identity(), {}));
+  const std::optional<GroundPlane> g = find_ground_plane(points, {});
+  ASSERT_TRUE(g);
+  EXPECT_NEAR(g->height, 1.2, 0.02);
+  const Eigen::Vector3d up = at.linear().transpose() * Eigen::Vector3d::UnitZ();  // sensor frame
+  EXPECT_LT(std::acos(std::min(1.0, g->normal.dot(up))) * 180 / M_PI, 0.1);
+}
+
+TEST(LidarOdometry, AFrameWithoutAFloorAtFirstIsLevelledWhereOneShows) {
+  // building1's stairs run from a mount 1.2 m high pitched 10 deg: after a
+  // few seconds the odometry's z is up and the sensor stands 1.2 m above
+  // the floor, whichever scan first showed it.
+  sim::SimulationConfig c;
+  c.scenario = "stairs";
+  c.seed = 1;
+  c.duration = 12;
+  c.lidar.azimuth_step_deg = 0.5;
+  c.mount = Eigen::Translation3d(0.1, 0, 1.2) *
+            Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitY());
+  LidarOdometry odometry;
+  bool levelled_later = false;
+  sim::SimulationSink sink;
+  sink.on_scan = [&](const Scan& s) {
+    levelled_later = odometry.process(s).frame_levelled || levelled_later;
+  };
+  sim::simulate(sim::building_preset("building1"), c, sink);
+  EXPECT_NEAR(odometry.sensor_height(), 1.2, 0.03);
+  const Eigen::Matrix3d last = odometry.trajectory().back().orientation.toRotationMatrix();
+  // The sensor's z axis is the mount's 10 deg from up, the robot walking level.
+  const double tilt = std::acos(std::min(1.0, last.col(2).z())) * 180 / M_PI;
+  EXPECT_NEAR(tilt, 10.0, 0.5) << "levelled after the first scan: " << levelled_later;
 }

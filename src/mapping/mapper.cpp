@@ -147,6 +147,18 @@ void Mapper::add_scan(const Scan& scan) {
   const auto t0 = Clock::now();
   cues_.add(scan);
   const odometry::OdometryStep step = odometry_.process(scan);
+  if (step.frame_levelled) {
+    // The odometry levelled its frame only now: what came before turns with it.
+    const Eigen::Matrix3d R = step.reframed.linear();
+    for (ScanRecord& r : scans_) {
+      r.odometry = step.reframed * r.odometry;
+      r.information = R * r.information * R.transpose();
+    }
+    for (KeyframeRecord& k : keyframes_) {
+      k.odometry = step.reframed * k.odometry;
+      k.wall_angle = std::numeric_limits<double>::quiet_NaN();  // seen in the old frame
+    }
+  }
   if (step.accepted) {
     ScanRecord r;
     r.stamp = step.pose.stamp;

@@ -85,4 +85,23 @@ std::optional<GroundPlane> fit_ground_plane(const std::vector<Eigen::Vector3d>& 
   return out;
 }
 
+std::optional<GroundPlane> find_ground_plane(const std::vector<Eigen::Vector3d>& points,
+                                             const GroundPlaneConfig& config, double max_tilt_deg,
+                                             double step_deg) {
+  std::optional<GroundPlane> best = fit_ground_plane(points, Eigen::Matrix3d::Identity(), config);
+  if (best || !(step_deg > 0)) return best;
+  const int steps = static_cast<int>(std::floor(max_tilt_deg / step_deg));
+  for (int i = -steps; i <= steps; ++i)
+    for (int j = -steps; j <= steps; ++j) {
+      if (i == 0 && j == 0) continue;
+      const Eigen::Matrix3d attitude =
+          (Eigen::AngleAxisd(i * step_deg * M_PI / 180, Eigen::Vector3d::UnitX()) *
+           Eigen::AngleAxisd(j * step_deg * M_PI / 180, Eigen::Vector3d::UnitY()))
+              .toRotationMatrix();
+      const std::optional<GroundPlane> g = fit_ground_plane(points, attitude, config);
+      if (g && (!best || g->points > best->points)) best = g;
+    }
+  return best;
+}
+
 }  // namespace munes::odometry

@@ -121,6 +121,43 @@ void LidarOdometry::warn_once(const std::string& kind, const std::string& messag
   if (warn_) warn_(message);
 }
 
+void LidarOdometry::level_on_floor(const std::vector<Eigen::Vector3d>& frame,
+                                   const Eigen::Isometry3d& motion, bool first,
+                                   OdometryStep* step) {
+  // Start gravity-aligned where a floor is seen: z of the odometry frame is
+  // then up, and the level prior does not pull the first scans over.
+  const std::optional<GroundPlane> ground = find_ground_plane(frame, config_.ground);
+  if (!ground) return;
+  levelled_ = true;
+  if (config_.vertical.pivot_height < 0) pivot_height_ = ground->height;
+  const Eigen::Matrix3d now =
+      first ? Eigen::Matrix3d(pose_.linear()) : Eigen::Matrix3d((pose_ * motion).linear());
+  const Eigen::Matrix3d turn =
+      Eigen::Quaterniond::FromTwoVectors(now * ground->normal, Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
+  mount_rotation_ = turn * now;
+  if (first) {
+    pose_.linear() = mount_rotation_;
+    return;
+  }
+  // The first scans saw no floor (a corner, a mount tilted so far that the
+  // level search missed it): the frame so far is the first sensor's. Turned
+  // level now, all of it, and the map begun again from this scan.
+  constexpr double kLevelEnough = 0.1 * M_PI / 180;
+  if (Eigen::AngleAxisd(turn).angle() < kLevelEnough) return;
+  Eigen::Isometry3d reframe = Eigen::Isometry3d::Identity();
+  reframe.linear() = turn;
+  pose_ = reframe * pose_;
+  for (StampedPose& p : trajectory_)
+    p = StampedPose::from_isometry(p.stamp, reframe * p.isometry());
+  for (Keyframe& k : keyframes_) k.pose = reframe * k.pose;
+  last_keyframe_pose_ = reframe * last_keyframe_pose_;
+  velocity_ = turn * velocity_;
+  map_.clear();
+  step->reframed = reframe;
+  step->frame_levelled = true;
+}
+
 void LidarOdometry::update_enclosure(const Scan& scan, OdometryStep* step) {
   const double msd = transit::mean_squared_distance(scan, config_.enclosure);
   const bool was = enclosed_;
@@ -233,20 +270,9 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
   step.registration_points = prepared.source.size();
 
   if (config_.hold_in_enclosure) update_enclosure(scan, &step);
-  if (first && config_.level_prior_weight > 0) {
-    // Start gravity-aligned where a floor is seen: z of the odometry frame
-    // is then up, and the level prior does not pull the first scans over.
-    const std::optional<GroundPlane> ground =
-        fit_ground_plane(prepared.frame, pose_.linear(), config_.ground);
-    if (ground) {
-      pose_.linear() = Eigen::Quaterniond::FromTwoVectors(ground->normal, Eigen::Vector3d::UnitZ())
-                           .toRotationMatrix();
-      mount_rotation_ = pose_.linear();
-    }
-    pivot_height_ = config_.vertical.pivot_height >= 0 ? config_.vertical.pivot_height
-                    : ground                           ? ground->height
-                                                       : 0.0;
-  }
+  if (first && config_.vertical.pivot_height >= 0) pivot_height_ = config_.vertical.pivot_height;
+  if (!levelled_ && config_.level_prior_weight > 0)
+    level_on_floor(prepared.frame, motion, first, &step);
   const Eigen::Isometry3d predicted = step.enclosed ? pose_ : pose_ * motion;
   Eigen::Isometry3d pose = predicted;
   if (!first && !map_.empty() && !step.enclosed) {

@@ -64,4 +64,13 @@ std::optional<GroundPlane> fit_ground_plane(const std::vector<Eigen::Vector3d>& 
                                             const Eigen::Matrix3d& attitude,
                                             const GroundPlaneConfig& config = {});
 
+/// The floor under a sensor whose tilt is not known (the first scans: a
+/// mount pitched 10 deg puts the floor 2 m higher 12 m ahead than behind, and
+/// the level search finds none): fit_ground_plane from the sensor's own
+/// attitude, then from tilts up to `max_tilt_deg` either way about x and y
+/// in `step_deg` steps, the fit with the most inliers.
+std::optional<GroundPlane> find_ground_plane(const std::vector<Eigen::Vector3d>& points,
+                                             const GroundPlaneConfig& config,
+                                             double max_tilt_deg = 20, double step_deg = 5);
+
 }  // namespace munes::odometry

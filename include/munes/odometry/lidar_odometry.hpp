@@ -187,6 +187,11 @@ struct OdometryStep {
   bool turn_stopped = false;   ///< the stopped-turn hypothesis fitted better
   bool turn_probed = false;    ///< a yaw probe (a turn starting) fitted better
   bool map_restart = false;    ///< the local map was rebuilt from this scan
+  /// The odometry frame was levelled at this scan (no floor had been seen
+  /// before): earlier poses become reframed * pose (trajectory() and
+  /// keyframes() are already turned).
+  bool frame_levelled = false;
+  Eigen::Isometry3d reframed = Eigen::Isometry3d::Identity();
   std::size_t input_points = 0, cropped_points = 0, map_points = 0, registration_points = 0;
   StageTimes times;
 };
@@ -264,6 +269,10 @@ class LidarOdometry {
   }
   /// `tilt_deg`: the robot's tilt at the last pose (robot_tilt_deg).
   Eigen::Isometry3d predicted_motion(double dt, double tilt_deg) const;
+  /// Levels the odometry frame on the first scan that shows a floor (with
+  /// a tilt search: find_ground_plane) and calibrates the mount from it.
+  void level_on_floor(const std::vector<Eigen::Vector3d>& frame, const Eigen::Isometry3d& motion,
+                      bool first, OdometryStep* step);
   /// Judges whether the scan is inside a closed car; restarts the map on
   /// leaving one after a ride-long stay.
   void update_enclosure(const Scan& scan, OdometryStep* step);
@@ -295,6 +304,7 @@ class LidarOdometry {
   double run_since_lowest_tilt_ = 0;
   double lowest_level_tilt_ = 1e9;
   bool level_held_ = false;  ///< the last scan was level with z held
+  bool levelled_ = false;    ///< the frame is gravity-aligned (a floor was seen)
   bool enclosed_ = false;
   double last_inlier_share_ = 0;  ///< matched points / source points, last scan
   double enclosed_since_ = 0;
