@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <nlohmann/json.hpp>
 
 #include "munes/core/error.hpp"
 #include "munes/mapping/graph_builder.hpp"
