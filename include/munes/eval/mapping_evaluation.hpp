@@ -43,9 +43,9 @@ MapMetrics map_metrics(const mapping::MapResult& result, const sim::BuildingSpec
                        const sim::SimulationResult& run, const std::string& scenario);
 
 struct MappingEvaluationOptions {
-  std::vector<std::string> buildings{"building1"};
-  std::vector<std::string> scenarios{"stairs", "elevator", "same-floor"};
-  int seeds = 10;
+  std::vector<std::string> buildings;  ///< presets or spec files; the caller chooses
+  std::vector<std::string> scenarios;
+  int seeds = 1;  ///< runs per building and scenario
   std::uint64_t first_seed = 1;
   double azimuth_step_deg = 0.2;
   Eigen::Isometry3d mount = Eigen::Translation3d(0, 0, 0.75) * Eigen::Isometry3d::Identity();
@@ -54,7 +54,7 @@ struct MappingEvaluationOptions {
   std::function<void(const MappingRunMetrics&)> on_run;
 };
 
-/// Every building x scenario x seed, two runs at a time.
+/// Every building x scenario x run, two runs at a time.
 std::vector<MappingRunMetrics> evaluate_mapping(const MappingEvaluationOptions& options);
 
 /// Mean and standard deviation of a list [m].

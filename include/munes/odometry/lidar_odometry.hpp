@@ -150,9 +150,9 @@ struct OdometryConfig {
   /// (the barometer supplies the height change). It is rebuilt once the
   /// doors have opened: the pose stays held until the mean squared distance
   /// changes by at most `door_settled_fraction` from one scan to the next,
-  /// or for `max_door_opening_s` at most. Restarting from the first scan of
-  /// half-open doors cost building1's elevator run 3.5 deg of heading: the
-  /// next scans matched the moving panels.
+  /// or for `max_door_opening_s` at most: a map begun from a scan of
+  /// half-open doors holds the panels where they were, and the next scans,
+  /// matched to them as they slide, turn the heading by degrees.
   bool hold_in_enclosure = true;
   double door_settled_fraction = 0.02;
   double max_door_opening_s = 3.0;
