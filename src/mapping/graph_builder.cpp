@@ -3,22 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "munes/core/statistics.hpp"
 #include "munes/mapping/wall_direction.hpp"
 
 namespace munes::mapping {
 namespace {
 
 bool overlaps(double a0, double a1, double b0, double b1) { return a0 <= b1 && b0 <= a1; }
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-double yaw_of(const Eigen::Isometry3d& T) {
-  const Eigen::Vector3d x = T.linear().col(0);
-  return std::atan2(x.y(), x.x());
-}
 
 // The building's wall direction from the first keyframes that saw one (the
 // odometry has drifted least there), then each keyframe's heading error as
@@ -60,7 +51,6 @@ std::vector<KeyframePlace> place_keyframes(const std::vector<KeyframeRecord>& ke
       }
       if (t >= tr[i].t_start - guard_s) {
         p.on_floor = false;
-        p.transition = static_cast<int>(i);
         p.floor = tr[i].from_floor;
       }
       break;

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 #include <unordered_set>
 
+#include "munes/core/statistics.hpp"
 #include "munes/core/voxel_key.hpp"
 
 namespace munes::mapping {
@@ -25,25 +25,15 @@ std::vector<LocalPoint> downsample(const Scan& scan, double voxel_m) {
 double floor_below(const Scan& scan, const Eigen::Matrix3d& attitude, int max_ground_ring,
                    double radius_m) {
   std::vector<double> zs;
-  std::unordered_map<long, int> bins;
   for (const PointXYZIRT& p : scan.points) {
     if (p.ring > max_ground_ring) continue;
     const Eigen::Vector3d q = attitude * Eigen::Vector3d(p.x, p.y, p.z);
     if (!std::isfinite(q.z()) || q.z() >= 0 || q.head<2>().squaredNorm() > radius_m * radius_m)
       continue;
-    ++bins[std::lround(q.z() / 0.02)];
     zs.push_back(q.z());
   }
   if (zs.size() < 50) return std::numeric_limits<double>::quiet_NaN();
-  const auto best = std::max_element(
-      bins.begin(), bins.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-  // The mean within 3 cm of the densest level (the range noise spreads it).
-  const double level = best->first * 0.02;
-  double sum = 0;
-  int n = 0;
-  for (double z : zs)
-    if (std::abs(z - level) <= 0.03) sum += z, ++n;
-  return -sum / n;
+  return -densest_level(zs, 0.02, 0.03);
 }
 
 bool car_footprint(const Scan& scan, double max_range_m, CarFootprint* out) {

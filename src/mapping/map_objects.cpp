@@ -4,18 +4,10 @@
 #include <cmath>
 #include <set>
 
+#include "munes/core/statistics.hpp"
+
 namespace munes::mapping {
 namespace {
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-double yaw_of(const Eigen::Isometry3d& T) {
-  const Eigen::Vector3d x = T.linear().col(0);
-  return std::atan2(x.y(), x.x());
-}
 
 // A rectangle's yaw folded into [0, pi/2): its sides are the same either way.
 double folded(double yaw) {

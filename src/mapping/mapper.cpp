@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "munes/core/error.hpp"
+#include "munes/core/statistics.hpp"
 #include "munes/mapping/graph_builder.hpp"
 #include "munes/mapping/map_assembly.hpp"
 #include "munes/mapping/map_objects.hpp"
@@ -30,9 +31,7 @@ std::size_t count_gaps(const std::vector<PressureSample>& samples) {
   std::vector<double> dt;
   for (std::size_t i = 1; i < samples.size(); ++i)
     dt.push_back(samples[i].stamp - samples[i - 1].stamp);
-  std::vector<double> sorted = dt;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double limit = std::max(1.0, 5 * sorted[sorted.size() / 2]);
+  const double limit = std::max(1.0, 5 * median(dt));
   return static_cast<std::size_t>(
       std::count_if(dt.begin(), dt.end(), [&](double d) { return d > limit; }));
 }
@@ -129,9 +128,7 @@ double sensor_height(const std::vector<KeyframeRecord>& keyframes, double fallba
   std::vector<double> h;
   for (const KeyframeRecord& k : keyframes)
     if (std::isfinite(k.height_above_floor)) h.push_back(k.height_above_floor);
-  if (h.empty()) return fallback;
-  std::nth_element(h.begin(), h.begin() + h.size() / 2, h.end());
-  return h[h.size() / 2];
+  return h.empty() ? fallback : median(std::move(h));
 }
 
 }  // namespace

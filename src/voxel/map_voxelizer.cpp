@@ -6,6 +6,7 @@
 #include <set>
 
 #include "munes/core/error.hpp"
+#include "munes/core/statistics.hpp"
 
 namespace munes::voxel {
 namespace {
@@ -43,19 +44,6 @@ class IndexCounter {
 
 // The height of the largest horizontal surface among zs: the densest 2 cm bin,
 // refined by the mean within 5 cm of it. A floor outnumbers tables and seats.
-double dominant_height(std::vector<float> zs) {
-  std::map<long, int> bins;
-  for (float z : zs) ++bins[std::lround(z / 0.02)];
-  const auto best = std::max_element(
-      bins.begin(), bins.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-  const double centre = best->first * 0.02;
-  double sum = 0;
-  int n = 0;
-  for (float z : zs)
-    if (std::abs(z - centre) <= 0.05) sum += z, ++n;
-  return sum / n;
-}
-
 // Floor levels from the ground points of each floor label; floors.json
 // altitudes place labelled floors with no ground points.
 std::vector<Level> floor_levels(const io::MapFolder& folder,
@@ -64,7 +52,7 @@ std::vector<Level> floor_levels(const io::MapFolder& folder,
   for (const io::MapPoint& p : ground)
     if (p.ring <= max_ring) heights[p.floor].push_back(p.z);
   std::map<int, double> level;
-  for (auto& [label, zs] : heights) level[label] = dominant_height(std::move(zs));
+  for (auto& [label, zs] : heights) level[label] = densest_level(zs, 0.02, 0.05);
   // floors.json altitudes are relative to the start floor: offset them by a measured floor.
   for (const io::MapFloor& f : folder.floors) {
     if (level.count(f.index) || level.empty()) continue;

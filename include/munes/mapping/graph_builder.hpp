@@ -17,7 +17,6 @@ namespace munes::mapping {
 struct KeyframePlace {
   int floor = 0;
   bool on_floor = true;
-  int transition = -1;  ///< index into the track's transitions, or -1
 };
 
 /// Floor plateaus lie between transitions: before the first, the track's
