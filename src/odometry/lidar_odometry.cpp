@@ -317,7 +317,7 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     RegistrationResult reg = register_from(prepared.source, predicted, config_.registration);
     // A tight kernel cannot follow a motion far from the prediction (an
     // in-place turn starting: 6 deg a scan moves points 5 m off by 0.5 m;
-    // tower5 lost 90 deg of yaw so). When the search did not settle, try
+    // 90 deg of yaw were lost so). When the search did not settle, try
     // again with a wide kernel and search from the prediction, refine with
     // the tight one, and keep whichever matches more points.
     if (!reg.failed && !reg.converged) {
@@ -333,8 +333,8 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     }
     // A robot does not jump: a position more than half a maximum
     // acceleration times dt^2 from the constant-velocity prediction is a
-    // wrong minimum (one tread up or down on stairs; campus: 0.53 m in one
-    // scan in a doorway, where two jambs 0.45 m away slide onto each other).
+    // wrong minimum (one tread up or down on stairs; 0.53 m in one scan in
+    // a doorway, where two jambs 0.45 m away slide onto each other).
     // Register again with the position pinned to the prediction: rotation
     // and the well-constrained rest still come from the scan.
     const auto reject_jump = [&](RegistrationResult& r) {
@@ -358,9 +358,9 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     };
     reject_jump(reg);
     // An in-place turn that stops: the constant rate carries the prediction
-    // on by 5 deg a scan, too far for the tight kernel (tower5: a 6-8 deg
-    // yaw error for a second, 0.5 m off). While turning fast, also try the
-    // turn having stopped, deskewed so, and keep whichever fits better.
+    // on by 5 deg a scan, too far for the tight kernel (a 6-8 deg yaw error
+    // for a second, 0.5 m off). While turning fast, also try the turn
+    // having stopped, deskewed so, and keep whichever fits better.
     Eigen::Isometry3d deskew_motion = motion;
     if (!reg.failed &&
         Eigen::AngleAxisd(motion.linear()).angle() > config_.stop_hypothesis_rotation) {
@@ -384,11 +384,11 @@ OdometryStep LidarOdometry::process(const Scan& scan) {
     }
     // An in-place turn that starts: the prediction says no turn, the scan
     // turns 2-5 deg a scan, and the tight kernel settles 10 deg behind
-    // (building1 same-floor seed 7; the share of matched points fell by a
-    // fifth). When the share falls so, or the registered yaw leaves the
-    // prediction (a turn under way that the kernel follows only in part:
-    // campus same-floor 9, the share fell by 0.84), also try the yaw a few
-    // degrees either way and keep whichever fits better.
+    // (the share of matched points fell by a fifth). When the share falls
+    // so, or the registered yaw leaves the prediction (a turn under way
+    // that the kernel follows only in part: the share fell only to 0.84),
+    // also try the yaw a few degrees either way and keep whichever fits
+    // better.
     const auto inlier_share = [](const RegistrationResult& r) {
       return r.source_points ? double(r.inliers) / double(r.source_points) : 0.0;
     };

@@ -17,7 +17,7 @@ double predicted_vertical_step(const Eigen::Vector3d& world_step, double dt,
     // where it agrees and is faster (it lags less at the top of a climb,
     // where the pitch eases first); where the scan measures z the velocity
     // stands unless it goes against the pitch (a registration slip carried
-    // on: campus tour 10 predicted a descent nose up, 0.37 m in a second).
+    // on predicted a descent nose up, 0.37 m in a second).
     if (config.use_pitch_rise) {
       const bool against = z * state.pitch_rise < 0;
       const bool agrees_faster =

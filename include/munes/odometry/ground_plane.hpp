@@ -6,7 +6,7 @@
 // it, small roll and pitch errors are unobservable in the local map (the
 // map tilts with them), and a tilted floor turns walking into climbing and,
 // held by the altitude prior, into a false constraint along a corridor
-// (campus: the estimate stood still for 20 m).
+// (in a long corridor the estimate stood still for 20 m).
 #include <Eigen/Geometry>
 #include <optional>
 #include <vector>
@@ -26,19 +26,17 @@ struct GroundPlaneConfig {
   /// Least spread (square root of the middle eigenvalue) [m]: a floor seen
   /// over several rings, not one tread or one ring's arc. Smaller patches
   /// (a landing, the floor at a flight's foot, 0.5-0.9 m) take in the
-  /// flight's nosings and come out tilted by up to 0.8 deg. On the stairs
-  /// runs of the three presets (seed 1, from 3 s before to 3 s after the
-  /// flights), planes off by more than 0.3 deg: from 0.5 m, 10 of 78
-  /// (building1), 7 of 73 (tower5), 10 of 78 (campus); from 1 m, 2 of 54,
-  /// 0 of 52, 0 of 50.
+  /// flight's nosings and come out tilted by up to 0.8 deg. Of the planes
+  /// fitted around stair flights, 12 % were off by more than 0.3 deg from
+  /// 0.5 m, 1 % from 1 m.
   double min_spread = 1.0;
   /// Largest share of the candidates more than `below` under the plane: a
   /// floor is the lowest surface around; a slab cut through a stairwell
   /// has the lower treads under it. Beside a stairwell the flights below
   /// are seen through the well, 6-14 % of the candidates: at 5 % half the
-  /// scans there found no floor (tower5 tour 1, 1.5 and 3 s before and after each
-  /// flight), and a tilt carried out of the stairwell drifted z on the
-  /// next storey (tower5 tour 3: 0.4 deg held on the floor after a descent).
+  /// scans there found no floor, and a tilt carried out of the stairwell
+  /// drifted z on the next storey (0.4 deg held on the floor after a
+  /// descent).
   double max_below_share = 0.3;
   double below = 0.1;
   /// Largest tilt from the predicted vertical [rad]: the plane through the

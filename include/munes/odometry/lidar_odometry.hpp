@@ -34,10 +34,10 @@ struct OdometryConfig {
   /// made finer by `registration_grid_step` until at least this many points
   /// remain (or it reaches the map grid / 4). In a stairwell the 3 cm range
   /// noise of a few hundred points tilted the estimate by a degree; 2500
-  /// (with the averaged map) took 16 stairs runs' RPE from 0.85 to 0.49 %,
+  /// (with the averaged map) took the stairs runs' RPE from 0.85 to 0.49 %,
   /// while without averaging more points did not help. A gentler step (0.8)
-  /// is faster on floors but was worse on stairs (building1: 0.61 against
-  /// 0.45 % mean). The step must lie in (0, 1); otherwise no refinement.
+  /// is faster on floors but was worse on stairs (0.61 against 0.45 % mean
+  /// RPE). The step must lie in (0, 1); otherwise no refinement.
   std::size_t min_registration_points = 2500;
   double registration_grid_step = 0.5;
   /// Floor of the Geman-McClure scale (KISS-ICP uses sigma / 3): below the
@@ -61,8 +61,8 @@ struct OdometryConfig {
   /// directed by its pitch, limited in speed and slope (vertical_motion.hpp).
   VerticalMotionConfig vertical;
   /// Largest change of the predicted velocity a second [m/s^2]. Walking
-  /// robots accelerate at ~1 m/s^2; a registration that jumps (campus: 0.27 m
-  /// in one scan stepping out of a doorway into a corridor, where x is
+  /// robots accelerate at ~1 m/s^2; a registration that jumps (0.27 m in
+  /// one scan stepping out of a doorway into a corridor, whose axis is
   /// barely constrained) must not become a velocity the prediction carries
   /// on, which in a degenerate direction only the prediction decides: it ran
   /// away at 13 m/s.
@@ -71,7 +71,7 @@ struct OdometryConfig {
   /// proportion to how well the scan constrains it: gain I / (I + this),
   /// with I the normalised information along it (RegistrationResult::
   /// translation_information; walls ~0.3, a long corridor's axis ~0.008).
-  /// Taking it in full let weak pulls along campus's 60 m corridor build up
+  /// Taking it in full let weak pulls along a 60 m corridor build up
   /// into a velocity the prediction carried on: 2 m/s estimated at 1 m/s
   /// walked, 10 m lost in 20 s. 0: take it in full.
   double velocity_information = 0.02;
@@ -96,10 +96,10 @@ struct OdometryConfig {
   /// points falls below `turn_probe_drop` times the last scan's, or when the
   /// registered yaw is more than `turn_probe_deviation` [rad] off the
   /// prediction (0 turns either test off). The share alone missed a turn
-  /// start on campus where it fell by 0.84 (5 deg lost, 2.3 % RPE). At
-  /// 0.5 deg the yaw test tried a probe on 9 % of the scans of a stairs run
-  /// (123 of 1,300), at 1 deg on 5 %, and campus same-floor 9 came out at
-  /// 0.479 and 0.296 %.
+  /// start where it fell only to 0.84 of the last scan's (5 deg lost, 2.3 %
+  /// RPE). At 0.5 deg the yaw test tried a probe on 9 % of a stairs run's
+  /// scans, at 1 deg on 5 %, and a same-floor run with such a turn came out
+  /// at 0.479 and 0.296 % RPE.
   double turn_probe_drop = 0.8;
   double turn_probe_yaw = 4.0 * 3.14159265358979 / 180;
   double turn_probe_deviation = 1.0 * 3.14159265358979 / 180;
@@ -128,12 +128,11 @@ struct OdometryConfig {
   double attitude_hold_weight = 0.001;
   /// Where no floor is seen, the level and plumb surfaces in view hold roll
   /// and pitch to gravity (registration.hpp). In stairwells the local map,
-  /// built from the drifting estimate, let them drift 2-4 deg (tower5 stairs
-  /// 9: 3.8 deg of roll on a landing, 0.3 m of z with it). Measured on the
-  /// 30 stairs runs (3 buildings x 10 seeds), RPE mean / worst: without
-  /// 0.470 / 0.959 %, weights 1: 0.41 / 0.97, 3: 0.326 / 0.657, 10: 0.347 /
-  /// 0.748. Where the floor is seen its own prior holds them (adding this
-  /// there too made no difference beyond chance).
+  /// built from the drifting estimate, let them drift 2-4 deg (3.8 deg of
+  /// roll on a landing, 0.3 m of z with it). Weights 3 took the stairs
+  /// runs' RPE mean / worst from 0.470 / 0.959 % to 0.326 / 0.657 % (1 and
+  /// 10 did worse). Where the floor is seen its own prior holds them (adding
+  /// this there too made no difference beyond chance).
   UprightSurfacesPrior upright{.level_weight = 3, .plumb_weight = 3};
   /// A closed lift car, detected as in the paper by the mean squared point
   /// distance (include/munes/transit/enclosure.hpp), but tighter: whether a
@@ -142,9 +141,9 @@ struct OdometryConfig {
   /// once, and stair landings come down to
   /// 1.4 m^2 (a 1.6 x 1.4 m car is 0.7 m^2). Below `enter` until above
   /// `exit`, the LiDAR sees only the car, which moves with the robot, and
-  /// the closing doors cover what the map holds of the corridor (tower5: an
-  /// 11 deg roll error as they closed): the pose is held and the map left
-  /// alone. When the doors open after `min_duration_s` or more, the
+  /// the closing doors cover what the map holds of the corridor (an 11 deg
+  /// roll error as they closed): the pose is held and the map left alone.
+  /// When the doors open after `min_duration_s` or more, the
   /// corridor may be another floor's, which matched to the old floor's map
   /// pulls the pose: the map is rebuilt from the new scans, the pose kept
   /// (the barometer supplies the height change). It is rebuilt once the

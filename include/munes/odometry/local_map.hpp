@@ -28,8 +28,8 @@ struct LocalMapConfig {
   /// Far away the rings are further apart than the wide neighbourhood (a
   /// VLP-16's 2 deg are 1 m at 30 m): a wall across a long corridor's end
   /// then shows as lines of single rings and never gets a plane, and walking
-  /// along the corridor nothing constrains the axis (campus: 1.5-2 m lost in
-  /// 10 m). A point further than wide_normal_factor * normal_radius / this
+  /// along the corridor nothing constrains the axis (1.5-2 m lost in 10 m
+  /// walked). A point further than wide_normal_factor * normal_radius / this
   /// from the sensor is also fitted at this share of its distance (0: not).
   double far_normal_share = 0.05;
   /// Spread across a far plane [m]: a wall seen head-on shows the 3 cm range
@@ -42,7 +42,7 @@ struct LocalMapConfig {
   /// of the neighbourhood radius (a full disc gives 0.5). One ring's line
   /// on a far floor or wall fits any plane through it: its tilt is noise,
   /// and a scan matched to such "planes" holds still where the geometry
-  /// says nothing (campus corridor: 20 m walked, the estimate stood still).
+  /// says nothing (in a corridor: 20 m walked, the estimate stood still).
   double min_plane_spread = 0.25;
   /// Cap of the plane look-up's radius [m] (one voxel, as KISS-ICP).
   double max_match_distance = 0.5;

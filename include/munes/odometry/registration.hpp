@@ -16,10 +16,10 @@ struct RegistrationConfig {
   double convergence_translation = 5e-4;  ///< [m] stop when a search round moves less
   double convergence_rotation = 5e-5;     ///< [rad]
   /// Normalised eigenvalue below which a direction counts as unconstrained.
-  /// Measured: rooms of building1 give >= 0.006 (roll and pitch: the floor
-  /// is seen only beyond 2.8 m); a bare corridor along its axis < 0.002 at
-  /// the full 60 m range once one ring's line gets no plane (it was 0.0065
-  /// when such lines got planes of random tilt).
+  /// Measured: rooms give >= 0.006 (roll and pitch: the floor is seen only
+  /// beyond 2.8 m); a bare corridor along its axis < 0.002 at the full 60 m
+  /// range once one ring's line gets no plane (it was 0.0065 when such
+  /// lines got planes of random tilt).
   double degeneracy_threshold = 0.002;
   std::size_t min_correspondences = 30;
   /// A point moved less than this since its last plane search keeps its

@@ -15,15 +15,14 @@ struct VerticalMotionConfig {
   /// constrains z the registration still measures any vertical motion (the
   /// altitude prior at the prediction is weak); where it barely does (a
   /// walled landing, z information 0.01) a predicted velocity let the
-  /// registration drift build on itself: 0.2 m on a landing in building1
-  /// stairs 7, and the descent's velocity running on after a flight
-  /// (building1 stairs 1: 0.38 m in 3 s).
+  /// registration drift build on itself: 0.2 m on a landing, and the
+  /// descent's velocity running on after a flight (0.38 m in 3 s).
   bool hold_when_level = true;
   /// "Level": the robot's up axis within this of the vertical [deg]. On a
   /// flight a robot pitches by several degrees; coming over the top with the
   /// floor ahead seen edge-on (z free) it still pitches and still climbs (a
-  /// hold wherever z was free stopped that climb 0.1 m early: 7 of 10
-  /// building1 tours with 0.2 m of stairs dz error, session 8).
+  /// hold wherever z was free stopped that climb 0.1 m early: 0.2 m of dz
+  /// error over the stairs in most tours).
   double level_max_tilt_deg = 1.5;
   /// Pitched with z free, the prediction climbs at the mean vertical speed
   /// of about this last time [s], a step's period on stairs: the last
@@ -41,8 +40,7 @@ struct VerticalMotionConfig {
   /// Largest vertical over horizontal step predicted: a ground robot climbs
   /// only by moving over the ground (stairs ~0.7, with the step bounce up to
   /// ~1; a lift car is held apart). Turning on a landing with z free, a
-  /// velocity the registration drifted into carried on (building1 stairs 1:
-  /// 0.14 m). 0: no limit.
+  /// velocity the registration drifted into carried on 0.14 m. 0: no limit.
   double max_climb_slope = 1.2;
   /// Pitched along the step by this much or more [deg], a step climbs the
   /// stairs' slope in full; less, in proportion. The pitch tells that the
@@ -50,15 +48,15 @@ struct VerticalMotionConfig {
   /// part of the slope (the simulator's by half), and at a flight's ends
   /// it descends before it pitches. Leaving a walled landing with z free, a
   /// rise taken as the pitch's own slope lagged the truth by 0.07-0.12 m in
-  /// the first second (campus tour 4, tower5 stairs 8).
+  /// the first second.
   double full_climb_pitch_deg = 3.0;
   /// The scan's z information (the normalised eigenvalue the registration
   /// reports; a floor in view gives 0.1-0.3) below this is too weak to
   /// trust: a pitched robot's z is predicted as if free, and a level robot's
   /// z is held at the prediction. On walled landings (0.006-0.03, not
-  /// degenerate) the registration climbed 1 cm a scan for a level robot
-  /// (campus stairs 3: 0.10 m; tower5 tour 8: 0.18 m), and leaving one the
-  /// prediction followed the last weak step instead of the pitch.
+  /// degenerate) the registration climbed ~1 cm a scan for a level robot
+  /// (0.10-0.18 m in a run), and leaving one the prediction followed the
+  /// last weak step instead of the pitch.
   double weak_information = 0.03;
   /// Height of the sensor above the point the robot pitches about, its feet
   /// on the ground [m]; negative: the sensor's height above the first
@@ -69,20 +67,20 @@ struct VerticalMotionConfig {
   /// feet misses that wherever z is free. (On its own it did not cut the
   /// tours' bias, 3-8 cm a floor too high whether up or down: the rise it
   /// adds as a descent's pitch eases had been offsetting part of the feet's
-  /// unseen descent there; with `flight_start_run` it did, session 14.)
+  /// unseen descent there; with `flight_start_run` it did.)
   /// 0: the sensor is the pivot.
   double pivot_height = -1;
   /// At a flight's ends the body's pitch lags its feet. The simulator's
   /// body eases into its pitch over a flight's first 0.3 m while its feet
   /// follow the flight from the edge: the feet are 3 cm down before the tilt
   /// passes `level_max_tilt_deg`, where with z free (a walled landing) the
-  /// hold kept them (tower5 tour 8: +0.03 m in one scan, session 13). So
-  /// when the robot tilts past it after a stretch whose z was held, the run
-  /// since its tilt left its level (up to this much [m]; 0: off) is taken to
-  /// have been on the flight already, at the learnt slope. (Going on at the
+  /// hold kept them (+0.03 m in one scan). So when the robot tilts past it
+  /// after a stretch whose z was held, the run since its tilt left its
+  /// level (up to this much [m]; 0: off) is taken to have been on the
+  /// flight already, at the learnt slope. (Going on at the
   /// slope for 0.1 m after the pitch eases below `full_climb_pitch_deg`,
-  /// the same lag at a flight's top, took tower5 tour 10's ascent from
-  /// +0.025 to -0.134 m: not done.)
+  /// the same lag at a flight's top, took an ascent's error from +0.025 to
+  /// -0.134 m: not done.)
   double flight_start_run = 0.15;
 };
 
