@@ -10,6 +10,7 @@
 #include <cmath>
 #include <tuple>
 
+#include "munes/baro/plateau_levels.hpp"
 #include "trackers.hpp"
 
 namespace munes::baro::detail {
@@ -140,54 +141,6 @@ std::vector<std::pair<double, double>> level_samples(const std::vector<AltitudeS
   return pts;
 }
 
-// The levels of the plateaus before and after a movement at t_mid. Both
-// share one weather-drift slope (z = a + b t, plus dz after), fitted over the
-// baseline they span with a prior that weather moves slowly, since the slope
-// is extrapolated to t_mid. Barometer noise is correlated over seconds, so
-// samples count in proportion to the time they cover, and Huber weights keep
-// a transient or a gust from moving the levels much.
-std::pair<double, double> levels_at(const std::vector<std::pair<double, double>>& before,
-                                    const std::vector<std::pair<double, double>>& after,
-                                    double t_mid, const FloorTrackerParams& p) {
-  auto sample_weight = [&](const std::vector<std::pair<double, double>>& pts) {
-    if (pts.size() < 2) return 1.0;
-    const double dt = (pts.back().first - pts.front().first) / (pts.size() - 1);
-    return std::min(1.0, dt / p.noise_correlation_s);
-  };
-  const double cb = sample_weight(before), ca = sample_weight(after);
-  const double prior = std::pow(p.level_noise_m / p.drift_prior_mps, 2);
-  Eigen::Vector3d x(0, 0, 0);  // level before at t_mid, slope, dz
-  std::vector<double> w(before.size() + after.size(), 1.0);
-  for (int iter = 0; iter < 4; ++iter) {
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-    std::size_t i = 0;
-    auto add = [&](const std::vector<std::pair<double, double>>& pts, double is_after, double c) {
-      for (const auto& [t, z] : pts) {
-        const Eigen::Vector3d j(1.0, t - t_mid, is_after);
-        A += c * w[i] * j * j.transpose();
-        rhs += c * w[i] * j * z;
-        ++i;
-      }
-    };
-    add(before, 0.0, cb);
-    add(after, 1.0, ca);
-    A(1, 1) += prior;
-    x = A.ldlt().solve(rhs);
-    x(1) = std::clamp(x(1), -p.max_drift_mps, p.max_drift_mps);
-    i = 0;
-    auto reweight = [&](const std::vector<std::pair<double, double>>& pts, double is_after) {
-      for (const auto& [t, z] : pts) {
-        const double r = std::abs(z - (x(0) + x(1) * (t - t_mid) + is_after * x(2)));
-        w[i++] = r <= p.level_huber_m ? 1.0 : p.level_huber_m / r;
-      }
-    };
-    reweight(before, 0.0);
-    reweight(after, 1.0);
-  }
-  return {x(0), x(0) + x(2)};
-}
-
 // A floor change candidate: one or more movements between two plateaus long
 // enough to be "on a floor" (short stops inside a pressurised stairwell or a
 // car are part of it, so their pressure offsets cancel), with the levels of
@@ -243,7 +196,7 @@ std::vector<Movement> measure(const std::vector<AltitudeSample>& altitudes,
         has_after
             ? level_samples(altitudes, spans[j].last + 1, a_last, false, p)
             : std::vector<std::pair<double, double>>{{t_last, altitudes[spans[j].last].altitude_m}};
-    std::tie(m.z_before, m.z_after) = levels_at(before, after, t_mid, p);
+    std::tie(m.z_before, m.z_after) = fit_plateau_levels(before, after, t_mid, p);
     // The change itself starts and ends with its real movements: the small
     // ones around it only keep the levels clear of door and zone steps.
     std::size_t r0 = k, r1 = j;

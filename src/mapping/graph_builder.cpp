@@ -149,7 +149,9 @@ BuiltGraph build_graph(const std::vector<KeyframeRecord>& keyframes,
       }
       if (before < keyframes.size() && after < keyframes.size() && before < after)
         g.add_altitude_difference(before, after, t.dz_m,
-                                  ride ? c.ride_dz_sigma_m : c.stairs_dz_sigma_m);
+                                  std::isfinite(t.dz_sigma_m)
+                                      ? std::max(t.dz_sigma_m, c.min_dz_sigma_m)
+                                      : (ride ? c.ride_dz_sigma_m : c.stairs_dz_sigma_m));
     }
   return out;
 }

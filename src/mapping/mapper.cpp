@@ -7,6 +7,7 @@
 
 #include "munes/core/error.hpp"
 #include "munes/core/statistics.hpp"
+#include "munes/mapping/floor_levels.hpp"
 #include "munes/mapping/graph_builder.hpp"
 #include "munes/mapping/map_assembly.hpp"
 #include "munes/mapping/map_objects.hpp"
@@ -211,6 +212,7 @@ MapResult Mapper::finish(bool use_pressure,
     baro::BaroResult baro = baro::process_pressure(pressure_, options);
     out.track = std::move(baro.track);
     altitudes = std::move(baro.altitudes);
+    remeasure_transitions(out.track, scans_, altitudes, config_.baro.tracker, config_.levels);
   } else {
     out.track = lidar_floor_track(scans_, cues_.cues(), config_);
   }

@@ -55,6 +55,13 @@ struct FloorTrackerParams {
   double drift_prior_mps = 0.003;
   /// Fitted drift is clamped to this (3 hPa/h is a passing front) [m/s].
   double max_drift_mps = 0.007;
+  /// The whole-run level fit (level_fit.hpp) takes the weather's drift as
+  /// piecewise linear with knots this far apart [s] ...
+  double drift_knot_s = 60.0;
+  /// ... whose slope changes by about this from one knot interval to the
+  /// next [m/s]: a weather trend of 1 hPa/h (0.002 m/s) turns over tens of
+  /// minutes, not seconds.
+  double drift_slope_change_mps = 0.001;
   /// A plateau matches a floor within max(match_min_m, match_storey_fraction * storey).
   double match_min_m = 1.0;
   double match_storey_fraction = 0.5;

@@ -2,6 +2,7 @@
 // Floor changes as records, and how their kind (stairs or elevator) is told:
 // the barometer's vertical speed, and where scans are at hand the LiDAR's
 // cues, weighed together by munes::transit.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ struct Transition {
   int from_floor = 0;
   int to_floor = 0;
   double dz_m = 0;  ///< measured altitude change, plateau edge to plateau edge
+  /// dz_m's 1-sigma where a fit gave one (level_fit.hpp); NaN: not known [m]
+  double dz_sigma_m = std::numeric_limits<double>::quiet_NaN();
   TransitionKind kind = TransitionKind::kStairs;
   double cruise_speed_mps = 0;  ///< typical |vertical speed| while moving
   double kind_confidence = 0;   ///< 0 (the cues were split) to 1 (all agreed fully)

@@ -13,6 +13,7 @@
 #include "munes/baro/baro_pipeline.hpp"
 #include "munes/graph/pose_graph.hpp"
 #include "munes/io/map_folder.hpp"
+#include "munes/mapping/floor_levels.hpp"
 #include "munes/mapping/keyframe_store.hpp"
 #include "munes/mapping/wall_direction.hpp"
 #include "munes/odometry/lidar_odometry.hpp"
@@ -48,12 +49,17 @@ struct GraphConfig {
   /// Keyframes this close to a transition's ends are not taken to be on a
   /// floor: the barometer places the ends within a second or two [s].
   double floor_guard_s = 2.0;
-  /// A ride's dz from the barometer's plateaus either side (0.07-0.12 m
-  /// errors on simulated runs with realistic effects) [m].
+  /// A ride's dz from the barometer's plateaus either side where the level
+  /// fit gave none (0.07-0.12 m errors on simulated runs with realistic
+  /// effects) [m].
   double ride_dz_sigma_m = 0.08;
   /// The same on stairs (0.06-0.14 m errors there, stairwell pressurisation);
   /// the LiDAR's chain over a flight is of the same order. 0: not used [m].
   double stairs_dz_sigma_m = 0.10;
+  /// Where the level fit gives a dz its own sigma (floor_levels.hpp), that
+  /// one, but never below this: the fit's noise model knows the sensor's
+  /// noise, not every gust and door [m].
+  double min_dz_sigma_m = 0.02;
   /// The walls of a building run in the same few directions on every floor:
   /// each keyframe's heading is held to where its local map's walls line up
   /// with those of the first `heading_reference_keyframes` (modulo 90 deg,
@@ -86,6 +92,8 @@ struct MappingConfig {
   int max_ground_ring = 4;         ///< rings 0..this are ground channels (paper)
   /// Enclosed scans' returns within this range draw the car's footprint [m].
   double car_max_range_m = 2.5;
+  /// Floor changes' dz from the floors' air (floor_levels.hpp).
+  FloorLevelParams levels;
   /// Two rides whose cars' centres are this close are one elevator [m].
   double same_shaft_m = 0.75;
   /// Height of the shaft column drawn above the highest floor served [m].
@@ -119,6 +127,7 @@ class Mapper {
   void add_scan(const Scan& scan);
   void add_pressure(const PressureSample& sample);
   std::size_t scans() const { return scans_.size(); }
+  const std::vector<ScanRecord>& scan_records() const { return scans_; }
 
   /// Floors, graph and map of what was added so far (callable again, e.g.
   /// with and without the barometer). Throws InputError when no scan could be
