@@ -18,6 +18,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(nanoflann REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 
 include(cmake/RosBag.cmake)
@@ -34,6 +35,7 @@ file(GLOB_RECURSE MUNES_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/transit/*.cpp
      ${CMAKE_SOURCE_DIR}/src/graph/*.cpp
      ${CMAKE_SOURCE_DIR}/src/odometry/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/loop/*.cpp
      ${CMAKE_SOURCE_DIR}/src/mapping/*.cpp
      ${CMAKE_SOURCE_DIR}/src/voxel/*.cpp
      ${CMAKE_SOURCE_DIR}/src/planning/*.cpp
@@ -46,7 +48,7 @@ target_include_directories(munes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_link_libraries(munes PUBLIC Eigen3::Eigen TBB::tbb yaml-cpp spdlog::spdlog
-                      nlohmann_json::nlohmann_json PRIVATE embree Ceres::ceres)
+                      nlohmann_json::nlohmann_json PRIVATE embree Ceres::ceres nanoflann::nanoflann)
 target_compile_options(munes PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # ---------------------------------------------------------------- ROS1 bag adapter

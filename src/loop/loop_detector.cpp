@@ -1,0 +1,86 @@
+#include "munes/loop/loop_detector.hpp"
+
+#include <nanoflann.hpp>
+
+namespace munes::loop {
+
+// One floor's ring keys. nanoflann's dynamic index adds points without a
+// rebuild (a log-structured forest of static trees).
+struct LoopDetector::Tree {
+  struct Dataset {
+    const std::vector<ScanContext>* contexts = nullptr;
+    std::vector<std::size_t> members;  ///< positions in contexts, in the order added
+    std::size_t kdtree_get_point_count() const { return members.size(); }
+    float kdtree_get_pt(std::size_t i, std::size_t d) const {
+      return (*contexts)[members[i]].ring_key(static_cast<Eigen::Index>(d));
+    }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
+  };
+  using Index =
+      nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<float, Dataset>,
+                                                 Dataset, -1, std::size_t>;
+
+  Tree(const std::vector<ScanContext>* contexts, int dim) {
+    data.contexts = contexts;
+    index = std::make_unique<Index>(dim, data, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  }
+  void add(std::size_t position) {
+    data.members.push_back(position);
+    index->addPoints(data.members.size() - 1, data.members.size() - 1);
+  }
+
+  Dataset data;
+  std::unique_ptr<Index> index;
+};
+
+LoopDetector::LoopDetector(LoopDetectorConfig config) : config_(std::move(config)) {}
+LoopDetector::~LoopDetector() = default;
+LoopDetector::LoopDetector(LoopDetector&&) noexcept = default;
+LoopDetector& LoopDetector::operator=(LoopDetector&&) noexcept = default;
+
+LoopDetector::Tree& LoopDetector::tree_of(int label) {
+  auto& tree = trees_[config_.use_floor_labels ? label : 0];
+  if (!tree) tree = std::make_unique<Tree>(&contexts_, config_.context.rings);
+  return *tree;
+}
+
+std::optional<LoopCandidate> LoopDetector::add_and_query(std::size_t id, double stamp,
+                                                         double path_m, int floor_label,
+                                                         ScanContext context) {
+  // Older keyframes that have left the exclusion window become searchable.
+  while (!pending_.empty()) {
+    const Entry& e = entries_[pending_.front()];
+    if (stamp - e.stamp <= config_.exclude_recent_s || path_m - e.path_m <= config_.exclude_path_m)
+      break;
+    tree_of(e.label).add(pending_.front());
+    pending_.pop_front();
+  }
+  std::optional<LoopCandidate> best;
+  const auto found = trees_.find(config_.use_floor_labels ? floor_label : 0);
+  if (found != trees_.end() && found->second->data.members.size() > 0) {
+    const Tree& tree = *found->second;
+    const std::size_t k =
+        std::min<std::size_t>(config_.ring_key_neighbours, tree.data.members.size());
+    std::vector<std::size_t> nearest(k);
+    std::vector<float> squared(k);
+    nanoflann::KNNResultSet<float, std::size_t> result(k);
+    result.init(nearest.data(), squared.data());
+    tree.index->findNeighbors(result, context.ring_key.data(), nanoflann::SearchParams());
+    for (std::size_t n = 0; n < result.size(); ++n) {
+      const std::size_t position = tree.data.members[nearest[n]];
+      const ContextMatch m = compare(context, contexts_[position], config_.context);
+      if (m.distance <= config_.distance_threshold && (!best || m.distance < best->distance))
+        best = LoopCandidate{id, entries_[position].id, m.distance,
+                             shift_yaw(m.shift, config_.context)};
+    }
+  }
+  entries_.push_back({id, stamp, path_m, floor_label});
+  contexts_.push_back(std::move(context));
+  pending_.push_back(entries_.size() - 1);
+  return best;
+}
+
+}  // namespace munes::loop
