@@ -153,3 +153,57 @@ TEST(PoseGraph, AHeadingFactorTurnsTheYawAndNothingElse) {
   EXPECT_THROW(g.add_heading(0, std::nan(""), 0.01), std::invalid_argument);
   EXPECT_THROW(g.add_heading(3, 0.0, 0.01), std::out_of_range);
 }
+
+namespace {
+
+// A square walk of 40 keyframes 1 m apart (10 a side) back to the start,
+// odometry that turns 0.5 deg too far at every step: the chain's end lands
+// metres from its start.
+struct DriftingSquare {
+  std::vector<Eigen::Isometry3d> truth;
+  PoseGraph graph;
+  DriftingSquare() {
+    for (int k = 0; k <= 40; ++k) {
+      const int side = std::min(k / 10, 3), step = k - 10 * side;
+      const double yaw = side * M_PI / 2;
+      const Eigen::Vector2d corner[4] = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+      const Eigen::Vector2d p = corner[side] + step * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+      truth.push_back(pose(p.x(), p.y(), 0.75, k == 40 ? 3 * M_PI / 2 : yaw));
+    }
+    Eigen::Isometry3d estimate = truth[0];
+    graph.add_node(0, estimate);
+    graph.add_prior(0, truth[0], information(1e8, 1e8));
+    const Eigen::Isometry3d bias = pose(0, 0, 0, 0.5 * M_PI / 180);
+    for (std::size_t k = 1; k < truth.size(); ++k) {
+      const Eigen::Isometry3d step = truth[k - 1].inverse() * truth[k] * bias;
+      estimate = estimate * step;
+      graph.add_node(k, estimate);
+      graph.add_relative(k - 1, k, step, information(1e4, 1e2));
+    }
+  }
+  double end_error() const {
+    return (graph.pose(40).translation() - truth[40].translation()).norm();
+  }
+};
+
+}  // namespace
+
+TEST(PoseGraph, OneLoopClosesAKnownDrift) {
+  DriftingSquare s;
+  ASSERT_GT(s.end_error(), 1.0);  // the drift the loop must close
+  s.graph.add_loop(0, 40, s.truth[0].inverse() * s.truth[40], information(1e4, 1e4));
+  s.graph.optimize();
+  EXPECT_LT(s.end_error(), 0.05);
+  EXPECT_EQ(s.graph.counts().loop, 1u);
+}
+
+TEST(PoseGraph, AWrongLoopDoesNotFoldTheMap) {
+  DriftingSquare s;
+  // The true loop, and a wrong one that says keyframe 20 stands on keyframe 5.
+  s.graph.add_loop(0, 40, s.truth[0].inverse() * s.truth[40], information(1e4, 1e4));
+  s.graph.add_loop(5, 20, Eigen::Isometry3d::Identity(), information(1e4, 1e4));
+  s.graph.optimize();
+  EXPECT_LT(s.end_error(), 0.3);
+  // Keyframe 20 stays near its place, far from keyframe 5 (~11 m apart).
+  EXPECT_LT((s.graph.pose(20).translation() - s.truth[20].translation()).norm(), 1.0);
+}

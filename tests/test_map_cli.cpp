@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "munes/core/trajectory.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/map_folder.hpp"
 #include "munes/io/pcd.hpp"
@@ -294,3 +295,33 @@ TEST(MapCli, AnUnreadableMessageIsSkippedAndCounted) {
 }
 
 }  // namespace
+
+TEST(MapCli, LoopsAreSearchedPerFloorAndOnlyTrueOnesAccepted) {
+  const fs::path out = tour_run() / "map_loops";
+  const auto r =
+      test::run_cli("map -q --loops --bag " + (tour_run() / "run.bag").string() + " --out " +
+                    out.string() + " --start-floor 1 --initial-pose " + initial_pose(tour_run()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(out / "loops.json");
+  const nlohmann::json loops = nlohmann::json::parse(in);
+  EXPECT_EQ(loops["format"], "munes.loops/1");
+  const Trajectory truth(io::read_tum((tour_run() / "groundtruth.tum").string()));
+  int accepted = 0;
+  for (const auto& l : loops["loops"]) {
+    if (!l["accepted"].get<bool>()) continue;
+    ++accepted;
+    const Eigen::Vector3d a = truth.pose_at(l["t_query_s"].get<double>()).position;
+    const Eigen::Vector3d b = truth.pose_at(l["t_match_s"].get<double>()).position;
+    EXPECT_LT((a - b).head<2>().norm(), 2.0) << l.dump();  // a return to the same place
+    EXPECT_LT(std::abs(a.z() - b.z()), 1.0) << l.dump();   // on the same floor
+  }
+  EXPECT_GT(accepted, 5);  // building1's tour walks its floors twice
+  // The loops leave the map at least as close to the truth as without them.
+  const auto ate = [&](const fs::path& map) {
+    const auto e =
+        test::run_cli("eval traj --json --gt " + (tour_run() / "groundtruth.tum").string() +
+                      " --est " + (map / "trajectory.tum").string());
+    return nlohmann::json::parse(e.out)["ate"]["rmse_m"].get<double>();
+  };
+  EXPECT_LE(ate(out), ate(tour_map()) + 0.005);
+}

@@ -151,6 +151,8 @@ struct MapOptions {
   std::string scan_topic = "/velodyne_points";
   std::string pressure_topic = "/pressure";
   bool no_pressure = false;
+  bool loops = false;
+  bool no_floor_labels = false;  ///< loop search among all keyframes (Table 2's ablation)
   bool force = false;
   int start_floor = 0;  ///< label of the floor the recording starts on
   std::vector<double>
@@ -177,6 +179,7 @@ struct EvalMapOptions {
   unsigned long long first_seed = 1;
   double azimuth_step_deg = 0.2;
   std::vector<double> mount{0, 0, 0.75, 0, 0, 0};
+  bool loops = false;
   bool json = false;
   bool quiet = false;
 };

@@ -72,6 +72,7 @@ int run_eval_paper(const EvalPaperOptions& o) {
   options.scenarios = {"stairs", "elevator", "same-floor"};
   options.seeds = o.trials;
   options.azimuth_step_deg = o.azimuth_step_deg;
+  options.mapping.loops.enabled = false;  // the paper's Table 1: no loop closing
   if (!o.quiet) options.on_run = print_progress;
   std::vector<eval::MappingRunMetrics> runs = eval::evaluate_mapping(options);
   options.scenarios = {"tour"};
@@ -130,6 +131,7 @@ int run_eval_map(const EvalMapOptions& o) {
   options.first_seed = o.first_seed;
   options.azimuth_step_deg = o.azimuth_step_deg;
   options.mount = mount_from_option(o.mount);
+  options.mapping.loops.enabled = o.loops;
   if (!o.quiet) options.on_run = print_progress;
   const std::vector<eval::MappingRunMetrics> runs = eval::evaluate_mapping(options);
   if (o.json) {

@@ -60,7 +60,12 @@ nlohmann::json summary_json(const mapping::MapResult& r, double wall_s, double r
             {"on_floor", s.factors.on_floor},
             {"altitude_difference", s.factors.altitude_difference},
             {"altitude", s.factors.altitude},
-            {"heading", s.factors.heading}}},
+            {"heading", s.factors.heading},
+            {"loop", s.factors.loop}}},
+          {"loops",
+           {{"candidates", s.loop_candidates},
+            {"accepted", s.loops_accepted},
+            {"query_ms_median", s.loop_query_ms}}},
           {"optimisation",
            {{"iterations", s.optimisation.iterations},
             {"initial_cost", s.optimisation.initial_cost},
@@ -93,6 +98,8 @@ int run_map(const MapOptions& o) {
 
   mapping::MappingConfig config;
   config.use_pressure = !o.no_pressure;
+  config.loops.enabled = o.loops;
+  config.loops.detector.use_floor_labels = !o.no_floor_labels;
   config.baro.start_floor = o.start_floor;
   if (!o.initial_pose.empty())
     config.first_pose = mount_from_option(o.initial_pose, "--initial-pose");

@@ -140,6 +140,14 @@ void PoseGraph::add_relative(std::size_t i, std::size_t j, const Eigen::Isometry
   ++counts_.relative;
 }
 
+void PoseGraph::add_loop(std::size_t i, std::size_t j, const Eigen::Isometry3d& T_ij,
+                         const Matrix6d& information) {
+  check_node(i), check_node(j);
+  relative_.push_back({i, j, Eigen::Quaterniond(T_ij.linear()).normalized(), T_ij.translation(),
+                       sqrt_of(information), true});
+  ++counts_.loop;
+}
+
 void PoseGraph::add_prior(std::size_t i, const Eigen::Isometry3d& pose,
                           const Matrix6d& information) {
   check_node(i);
@@ -190,7 +198,8 @@ OptimizeReport PoseGraph::optimize(int max_iterations) {
   for (const Relative& r : relative_)
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RelativeError, 6, 4, 3, 4, 3>(
                                  new RelativeError{r.q, r.t, r.sqrt_information}),
-                             nullptr, nodes_[r.i].q, nodes_[r.i].t, nodes_[r.j].q, nodes_[r.j].t);
+                             r.robust ? new ceres::CauchyLoss(3.0) : nullptr, nodes_[r.i].q,
+                             nodes_[r.i].t, nodes_[r.j].q, nodes_[r.j].t);
   for (const Prior& p : priors_)
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorError, 6, 4, 3>(
                                  new PriorError{p.q, p.t, p.sqrt_information}),

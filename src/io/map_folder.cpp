@@ -93,6 +93,7 @@ constexpr const char* kTransitionsFormat = "munes.transitions/1";
 constexpr const char* kElevatorsFormat = "munes.elevators/1";
 constexpr const char* kStairsFormat = "munes.stairs/1";
 constexpr const char* kFloorsFormat = "munes.floors/1";
+constexpr const char* kLoopsFormat = "munes.loops/1";
 
 }  // namespace
 
@@ -146,6 +147,20 @@ void write_map_folder(const std::string& dir, const MapFolder& m) {
                   {"keyframes", f.keyframes},
                   {"tilt_deg", f.tilt_deg}});
   write_json(dir + "/floors.json", {{"format", kFloorsFormat}, {"floors", fl}});
+  if (m.loops) {
+    json lo = json::array();
+    for (const MapLoop& l : *m.loops)
+      lo.push_back({{"t_query_s", l.t_query},
+                    {"t_match_s", l.t_match},
+                    {"distance", l.distance},
+                    {"fitness", l.fitness},
+                    {"rms_m", l.rms_m},
+                    {"yaw_deg", l.yaw_deg},
+                    {"correction_m", l.correction_m},
+                    {"accepted", l.accepted},
+                    {"reason", l.reason}});
+    write_json(dir + "/loops.json", {{"format", kLoopsFormat}, {"frame", "map"}, {"loops", lo}});
+  }
   if (!m.summary_json.empty()) write_file_atomically(dir + "/summary.json", m.summary_json);
 }
 

@@ -226,6 +226,28 @@ MapResult Mapper::finish(bool use_pressure,
   BuiltGraph built = build_graph(keyframes_, scans_, out.track, places, sum.sensor_height_m,
                                  use_pressure, config_.graph, origin);
   sum.optimisation = built.graph.optimize(config_.graph.max_iterations);
+  std::optional<std::vector<io::MapLoop>> loop_records;
+  if (config_.loops.enabled) {
+    std::vector<int> floor_of(keyframes_.size());
+    std::vector<Eigen::Isometry3d> before(keyframes_.size());
+    for (std::size_t k = 0; k < keyframes_.size(); ++k)
+      floor_of[k] = places[k].floor, before[k] = built.graph.pose(k);
+    LoopSearch loops = search_loops(keyframes_, floor_of, before, sum.sensor_height_m,
+                                    config_.baro.tracker.storey_m, config_.loops);
+    graph::Matrix6d information = graph::Matrix6d::Zero();
+    information.topLeftCorner<3, 3>().diagonal().setConstant(
+        1 / std::pow(config_.loops.rotation_sigma_rad, 2));
+    information.bottomRightCorner<3, 3>().diagonal().setConstant(
+        1 / std::pow(config_.loops.translation_sigma_m, 2));
+    for (const VerifiedLoop& l : loops.accepted)
+      built.graph.add_loop(l.match, l.query, l.match_to_query, information);
+    if (!loops.accepted.empty())
+      sum.optimisation = built.graph.optimize(config_.graph.max_iterations);
+    sum.loop_candidates = loops.candidates.size();
+    sum.loops_accepted = loops.accepted.size();
+    if (!loops.query_ms.empty()) sum.loop_query_ms = median(loops.query_ms);
+    loop_records = std::move(loops.candidates);
+  }
   sum.factors = built.graph.counts();
 
   std::vector<double> kf_stamps, scan_stamps;
@@ -267,6 +289,7 @@ MapResult Mapper::finish(bool use_pressure,
   }
 
   io::MapFolder& f = out.folder;
+  f.loops = std::move(loop_records);
   AssembledClouds clouds =
       assemble_clouds(keyframes_, kf_poses, labels, config_.map_voxel_m, config_.max_ground_ring);
   f.map = std::move(clouds.map);

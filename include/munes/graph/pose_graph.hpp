@@ -23,7 +23,7 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 /// How many factors of each kind the graph holds.
 struct FactorCounts {
   std::size_t relative = 0, prior = 0, on_floor = 0, altitude_difference = 0, altitude = 0;
-  std::size_t heading = 0;
+  std::size_t heading = 0, loop = 0;
 };
 
 struct OptimizeReport {
@@ -44,6 +44,10 @@ class PoseGraph {
   /// weak rows for degenerate directions.
   void add_relative(std::size_t i, std::size_t j, const Eigen::Isometry3d& T_ij,
                     const Matrix6d& information);
+  /// A loop closure: as add_relative, with a Cauchy kernel beyond 3 sigma
+  /// (whitened), so that one wrong loop cannot fold the map.
+  void add_loop(std::size_t i, std::size_t j, const Eigen::Isometry3d& T_ij,
+                const Matrix6d& information);
   void add_prior(std::size_t i, const Eigen::Isometry3d& pose, const Matrix6d& information);
   /// Node i's sensor stands `sensor_height_m` above floor `floor`'s ground;
   /// `robust`: Huber beyond 2 sigma (a keyframe wrongly taken to be on it).
@@ -76,6 +80,7 @@ class PoseGraph {
     Eigen::Quaterniond q;
     Eigen::Vector3d t;
     Matrix6d sqrt_information;
+    bool robust = false;
   };
   struct Prior {
     std::size_t i = 0;

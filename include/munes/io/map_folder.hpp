@@ -13,8 +13,12 @@
 //   t_end_s}]} floors.json           {format, floors: [{index, altitude_m, ground_z_m, keyframes,
 //   tilt_deg}]},
 //                         altitude_m relative to the start floor (what `munes baro --floors` reads)
+//   loops.json            {format, loops: [{t_query_s, t_match_s, distance, fitness, rms_m,
+//                         yaw_deg, correction_m, accepted, reason}]}: every loop candidate
+//                         and its verification (written by `munes map` when it searched)
 //   summary.json          counts, timings, warnings (written by `munes map`)
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +62,18 @@ struct MapStairs {
   double t_start = 0, t_end = 0;  ///< [s] of the transition that walked them
 };
 
+/// A loop candidate and what its verification found.
+struct MapLoop {
+  double t_query = 0, t_match = 0;  ///< the two keyframes' stamps [s]
+  double distance = 1;              ///< Scan Context distance, 0 (same) to 1
+  double fitness = 0;               ///< share of the query's points matched by the registration
+  double rms_m = 0;                 ///< the registration's point-to-plane RMS [m]
+  double yaw_deg = 0;               ///< query's heading minus the match's, from the descriptor
+  double correction_m = 0;  ///< how far the registration moved the query from the map's estimate
+  bool accepted = false;
+  std::string reason;  ///< why it was refused; empty when accepted
+};
+
 struct MapFloor {
   int index = 0;
   double altitude_m = 0;  ///< relative to the start floor
@@ -75,7 +91,8 @@ struct MapFolder {
   std::vector<MapElevator> elevators;
   std::vector<MapStairs> stairs;
   std::vector<MapFloor> floors;
-  std::string summary_json;  ///< empty: summary.json is not written
+  std::optional<std::vector<MapLoop>> loops;  ///< none: loops.json is not written
+  std::string summary_json;                   ///< empty: summary.json is not written
 };
 
 /// Writes every file atomically; creates the folder.

@@ -34,6 +34,10 @@ struct ScanContext {
   /// Per sector, the mean of its cells: aligns two grids before the full
   /// comparison.
   Eigen::VectorXf sector_key;
+  /// `cells` with each column scaled to unit length (empty columns 0): the
+  /// column-shift distance is then dot products alone.
+  Eigen::MatrixXf unit_columns;
+  Eigen::Matrix<bool, 1, Eigen::Dynamic> occupied;  ///< per sector: any return
 };
 
 /// The grid of `points`; `floor_below_m` is the floor's depth below the

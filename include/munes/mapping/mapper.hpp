@@ -15,6 +15,7 @@
 #include "munes/io/map_folder.hpp"
 #include "munes/mapping/floor_levels.hpp"
 #include "munes/mapping/keyframe_store.hpp"
+#include "munes/mapping/loop_closure.hpp"
 #include "munes/mapping/wall_direction.hpp"
 #include "munes/odometry/lidar_odometry.hpp"
 #include "munes/transit/scan_cues.hpp"
@@ -94,6 +95,8 @@ struct MappingConfig {
   double car_max_range_m = 2.5;
   /// Floor changes' dz from the floors' air (floor_levels.hpp).
   FloorLevelParams levels;
+  /// Loops among keyframes of one floor (loop_closure.hpp).
+  LoopClosureConfig loops;
   /// Two rides whose cars' centres are this close are one elevator [m].
   double same_shaft_m = 0.75;
   /// Height of the shaft column drawn above the highest floor served [m].
@@ -108,6 +111,8 @@ struct MappingSummary {
   graph::FactorCounts factors;
   graph::OptimizeReport optimisation;
   double sensor_height_m = 0;
+  std::size_t loop_candidates = 0, loops_accepted = 0;
+  double loop_query_ms = 0;             ///< median per keyframe: descriptor and search
   double odometry_s = 0, finish_s = 0;  ///< wall time of the scans' pass and of finish()
   std::vector<std::string> warnings;
 };

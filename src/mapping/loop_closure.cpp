@@ -1,0 +1,110 @@
+#include "munes/mapping/loop_closure.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "munes/core/statistics.hpp"
+#include "munes/odometry/local_map.hpp"
+#include "munes/odometry/registration.hpp"
+
+namespace munes::mapping {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Eigen::Matrix3d yaw_rotation(double yaw) {
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+// The keyframe's attitude without its heading: levels the cloud.
+Eigen::Matrix3d tilt_of(const Eigen::Isometry3d& pose) {
+  return yaw_rotation(-yaw_of(pose)) * pose.linear();
+}
+
+loop::ScanContext context_of(const KeyframeRecord& k, const Eigen::Isometry3d& pose,
+                             double floor_below_m, const loop::ScanContextConfig& c) {
+  const Eigen::Matrix3f tilt = tilt_of(pose).cast<float>();
+  std::vector<loop::LevelPoint> pts;
+  pts.reserve(k.points.size());
+  for (const LocalPoint& p : k.points) pts.push_back(tilt * Eigen::Vector3f(p.x, p.y, p.z));
+  const double below = std::isfinite(k.height_above_floor) ? k.height_above_floor : floor_below_m;
+  return loop::make_scan_context(pts, below, c);
+}
+
+std::vector<Eigen::Vector3d> cloud_of(const KeyframeRecord& k) {
+  std::vector<Eigen::Vector3d> pts;
+  pts.reserve(k.points.size());
+  for (const LocalPoint& p : k.points) pts.emplace_back(p.x, p.y, p.z);
+  return pts;
+}
+
+// Registers the query's cloud to the match's from the descriptor's yaw and
+// the map's position, and judges the result.
+io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecord>& keyframes,
+                   const std::vector<Eigen::Isometry3d>& poses, double storey_m,
+                   const LoopClosureConfig& cfg, Eigen::Isometry3d* match_to_query) {
+  const KeyframeRecord &q = keyframes[c.query], &m = keyframes[c.match];
+  const Eigen::Isometry3d &Tq = poses[c.query], &Tm = poses[c.match];
+  io::MapLoop out;
+  out.t_query = q.stamp, out.t_match = m.stamp, out.distance = c.distance;
+  out.yaw_deg = c.yaw_rad * 180 / M_PI;
+  if (std::abs(Tq.translation().z() - Tm.translation().z()) > cfg.max_altitude_storeys * storey_m) {
+    out.reason = "altitudes differ by more than half a storey";
+    return out;
+  }
+  Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
+  guess.linear() = yaw_rotation(yaw_of(Tm) + c.yaw_rad) * tilt_of(Tq);
+  guess.translation() = Tq.translation();
+  const Eigen::Isometry3d initial = Tm.inverse() * guess;
+
+  odometry::LocalMap map;
+  map.update(cloud_of(m), Eigen::Vector3d::Zero());
+  const odometry::RegistrationResult r =
+      odometry::register_scan(cloud_of(q), map, initial, cfg.correspondence_m, cfg.kernel_m);
+  out.fitness = r.source_points ? double(r.inliers) / r.source_points : 0.0;
+  out.rms_m = r.rms_residual;
+  const Eigen::Isometry3d graph = Tm.inverse() * Tq;
+  out.correction_m = (r.pose.translation() - graph.translation()).norm();
+  const double turn = std::remainder(yaw_of(Tm * r.pose) - yaw_of(Tq), 2 * M_PI);
+  if (r.failed)
+    out.reason = "registration failed";
+  else if (out.fitness < cfg.min_fitness)
+    out.reason = "fitness below the threshold";
+  else if (out.rms_m > cfg.max_rms_m)
+    out.reason = "registration RMS above the threshold";
+  else if ((Tm.linear() * r.pose.translation()).head<2>().norm() > cfg.max_separation_m)
+    out.reason = "the keyframes stand too far apart";
+  else if (std::abs(turn) > cfg.max_yaw_disagreement_rad)
+    out.reason = "turns the map's heading too far";
+  else
+    out.accepted = true;
+  *match_to_query = r.pose;
+  return out;
+}
+
+}  // namespace
+
+LoopSearch search_loops(const std::vector<KeyframeRecord>& keyframes,
+                        const std::vector<int>& labels, const std::vector<Eigen::Isometry3d>& poses,
+                        double floor_below_m, double storey_m, const LoopClosureConfig& cfg) {
+  LoopSearch out;
+  if (!cfg.enabled) return out;
+  loop::LoopDetector detector(cfg.detector);
+  double path = 0;
+  for (std::size_t k = 0; k < keyframes.size(); ++k) {
+    if (k > 0) path += (poses[k].translation() - poses[k - 1].translation()).norm();
+    const auto t0 = Clock::now();
+    loop::ScanContext context =
+        context_of(keyframes[k], poses[k], floor_below_m, cfg.detector.context);
+    const std::optional<loop::LoopCandidate> c =
+        detector.add_and_query(k, keyframes[k].stamp, path, labels[k], std::move(context));
+    out.query_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    if (!c) continue;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    out.candidates.push_back(verify(*c, keyframes, poses, storey_m, cfg, &T));
+    if (out.candidates.back().accepted) out.accepted.push_back({c->match, c->query, T});
+  }
+  return out;
+}
+
+}  // namespace munes::mapping
