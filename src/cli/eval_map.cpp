@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "mount.hpp"
 #include "munes/core/error.hpp"
+#include "munes/eval/loop_evaluation.hpp"
 #include "munes/eval/mapping_evaluation.hpp"
 
 namespace munes::cli {
@@ -61,12 +62,8 @@ constexpr PaperRow kTable1[] = {{"stairs", "stairs", 0.36, 0.03, 0.05},
                                 {"elevator", "elevator", 0.53, 0.14, 0.08},
                                 {"same_floor", "same-floor", 0.26, 0.10, 0.05}};
 
-}  // namespace
-
-int run_eval_paper(const EvalPaperOptions& o) {
-  if (o.table != 0 && o.table != 1)
-    throw InputError("--table " + std::to_string(o.table) + ": only Table 1 is implemented yet");
-  check_common(o.trials, o.azimuth_step_deg);
+// The paper's Table 1: elevation errors, building1, no loop closing.
+void table1(const EvalPaperOptions& o, nlohmann::json& j) {
   eval::MappingEvaluationOptions options;
   options.buildings = {"building1"};
   options.scenarios = {"stairs", "elevator", "same-floor"};
@@ -79,7 +76,6 @@ int run_eval_paper(const EvalPaperOptions& o) {
   options.seeds = 1;
   const std::vector<eval::MappingRunMetrics> tour = eval::evaluate_mapping(options);
 
-  nlohmann::json j = {{"format", "munes.eval-paper/1"}, {"trials", o.trials}};
   bool met = true;
   if (!o.json) {
     std::printf("Table 1: absolute elevation error, building1, %d trials, no loop closing [m]\n",
@@ -110,15 +106,76 @@ int run_eval_paper(const EvalPaperOptions& o) {
   j["tour"] = run_json(t);
   j["runs"] = nlohmann::json::array();
   for (const auto& r : runs) j["runs"].push_back(run_json(r));
-  j["targets_met"] = met;
-  if (o.json)
-    std::printf("%s\n", j.dump(2).c_str());
-  else
+  j["table1_targets_met"] = met;
+  if (!o.json)
     std::printf(
         "building1 tour (seed 1): ATE %.3f m (LiDAR only %.3f m), floors' tilt %.3f deg, "
         "ground std %.3f m, floor altitudes within %.3f m\n",
         t.munes.ate_m, t.lidar_only.ate_m, t.munes.max_tilt_deg, t.munes.max_ground_std_m,
         t.munes.floor_altitude_error_m);
+}
+
+// The paper's Table 2: loop detection on tower5's and campus' tours, with
+// and without floor labels.
+void table2(const EvalPaperOptions& o, nlohmann::json& j) {
+  const auto runs = eval::evaluate_loops(
+      {"tower5", "campus"}, 1, 1, o.azimuth_step_deg, [&](const eval::LoopRunMetrics& r) {
+        if (!o.quiet)
+          std::fprintf(stderr, "%s tour seed %llu: ATE %.3f m with loops (%.3f without)\n",
+                       r.building.c_str(), static_cast<unsigned long long>(r.seed),
+                       r.with_labels.ate_m, r.ate_without_loops_m);
+      });
+  struct Column {
+    const char* key;
+    double paper_ms, paper_precision;
+    eval::LoopDetectionMetrics eval::LoopRunMetrics::*metrics;
+  };
+  const Column columns[] = {{"with_labels", 1.07, 0.60, &eval::LoopRunMetrics::with_labels},
+                            {"without_labels", 1.27, 0.24, &eval::LoopRunMetrics::without_labels}};
+  if (!o.json) {
+    std::printf("Table 2: loop detection, tower5 and campus tours (seed 1), Scan Context\n");
+    std::printf("%-15s %-8s %-10s %-7s %-10s %-7s %s\n", "search", "ms", "precision", "recall",
+                "prec. ver", "rec. ver", "paper (ms, precision)");
+  }
+  for (const Column& c : columns) {
+    std::vector<double> ms, p, r, pv, rv;
+    for (const auto& run : runs) {
+      const eval::LoopDetectionMetrics& m = run.*(c.metrics);
+      ms.push_back(m.time_ms), p.push_back(m.precision), r.push_back(m.recall);
+      pv.push_back(m.precision_verified), rv.push_back(m.recall_verified);
+    }
+    const auto mean = [](const std::vector<double>& v) { return eval::mean_std(v).mean; };
+    j["table2"][c.key] = {{"time_ms", mean(ms)},
+                          {"precision", mean(p)},
+                          {"recall", mean(r)},
+                          {"precision_verified", mean(pv)},
+                          {"recall_verified", mean(rv)},
+                          {"paper", {{"time_ms", c.paper_ms}, {"precision", c.paper_precision}}}};
+    if (!o.json)
+      std::printf("%-15s %-8.3f %-10.3f %-7.3f %-10.3f %-7.3f %.2f, %.2f\n", c.key, mean(ms),
+                  mean(p), mean(r), mean(pv), mean(rv), c.paper_ms, c.paper_precision);
+  }
+  j["table2_runs"] = nlohmann::json::array();
+  for (const auto& run : runs)
+    j["table2_runs"].push_back(
+        {{"building", run.building},
+         {"seed", run.seed},
+         {"ate_without_loops_m", run.ate_without_loops_m},
+         {"ate_with_loops_m", run.with_labels.ate_m},
+         {"accepted", run.with_labels.accepted},
+         {"false_accepted", run.with_labels.accepted - run.with_labels.true_accepted}});
+}
+
+}  // namespace
+
+int run_eval_paper(const EvalPaperOptions& o) {
+  if (o.table < 0 || o.table > 2)
+    throw InputError("--table " + std::to_string(o.table) + ": the paper has Tables 1 and 2");
+  check_common(o.trials, o.azimuth_step_deg);
+  nlohmann::json j = {{"format", "munes.eval-paper/1"}, {"trials", o.trials}};
+  if (o.table != 2) table1(o, j);
+  if (o.table != 1) table2(o, j);
+  if (o.json) std::printf("%s\n", j.dump(2).c_str());
   return kOk;
 }
 

@@ -201,7 +201,8 @@ int main(int argc, char** argv) {
   tour_cmd->callback([&] { code = run_tour(tour); });
   EvalPaperOptions eval_paper;
   auto* epaper = eval->add_subcommand("paper", "the paper's tables beside munes' figures");
-  epaper->add_option("--table", eval_paper.table, "1 (Table 1); none: every table");
+  epaper->add_option("--table", eval_paper.table,
+                     "1 (elevation errors) or 2 (loop detection); none: both");
   epaper->add_option("--trials", eval_paper.trials, "trials per case")->capture_default_str();
   epaper->add_option("--azimuth-step", eval_paper.azimuth_step_deg, "LiDAR azimuth step [deg]")
       ->capture_default_str();

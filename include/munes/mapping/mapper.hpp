@@ -133,6 +133,8 @@ class Mapper {
   void add_pressure(const PressureSample& sample);
   std::size_t scans() const { return scans_.size(); }
   const std::vector<ScanRecord>& scan_records() const { return scans_; }
+  /// The loop search of later finish() calls (e.g. with and without floor labels).
+  void set_loop_closure(const LoopClosureConfig& loops) { config_.loops = loops; }
 
   /// Floors, graph and map of what was added so far (callable again, e.g.
   /// with and without the barometer). Throws InputError when no scan could be

@@ -1,0 +1,46 @@
+#pragma once
+// The paper's Table 2 on simulated tours: the loop detector's precision and
+// recall against the ground truth, before and after verification, with and
+// without floor labels, and its time per query.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "munes/mapping/mapper.hpp"
+#include "munes/sim/simulate.hpp"
+
+namespace munes::eval {
+
+struct LoopDetectionMetrics {
+  double time_ms = 0;  ///< median per query: descriptor and search, one core
+  /// Detections whose keyframes truly stand within `true_radius_m` on one
+  /// floor, over all detections; recall: queries with such a detection over
+  /// the queries that have a true match among older keyframes outside the
+  /// exclusion window. _verified: the same for the accepted loops.
+  double precision = 0, recall = 0, precision_verified = 0, recall_verified = 0;
+  std::size_t queries = 0, matchable = 0, detections = 0, true_detections = 0;
+  std::size_t accepted = 0, true_accepted = 0;
+  double ate_m = 0;  ///< the map's ATE with these loops
+};
+
+/// A map's loop search (result.folder.loops) against the run's truth.
+LoopDetectionMetrics loop_metrics(const mapping::MapResult& result,
+                                  const sim::SimulationResult& run,
+                                  const mapping::LoopClosureConfig& config,
+                                  double true_radius_m = 2.0);
+
+struct LoopRunMetrics {
+  std::string building;
+  std::uint64_t seed = 0;
+  LoopDetectionMetrics with_labels, without_labels;
+  double ate_without_loops_m = 0;
+};
+
+/// Tours of each building and seed, mapped once, searched with and without
+/// floor labels; two runs at a time.
+std::vector<LoopRunMetrics> evaluate_loops(
+    const std::vector<std::string>& buildings, int seeds, std::uint64_t first_seed,
+    double azimuth_step_deg, const std::function<void(const LoopRunMetrics&)>& on_run = {});
+
+}  // namespace munes::eval
