@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "munes/core/statistics.hpp"
+
 namespace munes::baro {
 namespace {
 
@@ -12,9 +14,7 @@ namespace {
 double median_spacing(const std::vector<AltitudeSample>& a) {
   std::vector<double> dt;
   for (std::size_t i = 1; i < a.size(); ++i) dt.push_back(a[i].stamp - a[i - 1].stamp);
-  if (dt.empty()) return 1.0;
-  std::nth_element(dt.begin(), dt.begin() + dt.size() / 2, dt.end());
-  return dt[dt.size() / 2];
+  return dt.empty() ? 1.0 : median(std::move(dt));
 }
 
 struct Observation {
@@ -51,6 +51,7 @@ LevelFit fit_levels(const std::vector<AltitudeSample>& altitudes,
   std::vector<double> w(obs.size(), 1.0);
 
   Eigen::MatrixXd A;
+  Eigen::LDLT<Eigen::MatrixXd> solver;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
   for (int iter = 0; iter < 5; ++iter) {
     A.setZero(n, n);
@@ -88,7 +89,7 @@ LevelFit fit_levels(const std::vector<AltitudeSample>& altitudes,
     }
     // A plateau without samples keeps a level, with a sigma that says so.
     for (std::size_t l = 0; l < P; ++l) A(l, l) += 1e-9;
-    x = A.ldlt().solve(rhs);
+    x = solver.compute(A).solve(rhs);
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const Observation& o = obs[i];
       const double model =
@@ -97,7 +98,7 @@ LevelFit fit_levels(const std::vector<AltitudeSample>& altitudes,
       w[i] = r <= p.level_huber_m ? 1.0 : p.level_huber_m / r;
     }
   }
-  const Eigen::MatrixXd cov = sn2 * A.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
+  const Eigen::MatrixXd cov = sn2 * solver.solve(Eigen::MatrixXd::Identity(n, n));
   out.level_m.assign(x.data(), x.data() + P);
   for (std::size_t l = 0; l + 1 < P; ++l) {
     out.dz_m.push_back(x(l + 1) - x(l));

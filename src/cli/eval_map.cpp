@@ -2,6 +2,7 @@
 // and `munes eval map` (maps of simulated runs against their ground truth).
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -62,7 +63,7 @@ constexpr PaperRow kTable1[] = {{"stairs", "stairs", 0.36, 0.03, 0.05},
                                 {"elevator", "elevator", 0.53, 0.14, 0.08},
                                 {"same_floor", "same-floor", 0.26, 0.10, 0.05}};
 
-// The paper's Table 1: elevation errors, building1, no loop closing.
+// The paper's Table 1: elevation errors, no loop closing.
 void table1(const EvalPaperOptions& o, nlohmann::json& j) {
   eval::MappingEvaluationOptions options;
   options.buildings = {"building1"};
@@ -115,11 +116,13 @@ void table1(const EvalPaperOptions& o, nlohmann::json& j) {
         t.munes.floor_altitude_error_m);
 }
 
-// The paper's Table 2: loop detection on tower5's and campus' tours, with
-// and without floor labels.
+// The paper's Table 2: loop detection on eval::Table2Runs' tours, with and
+// without floor labels.
 void table2(const EvalPaperOptions& o, nlohmann::json& j) {
+  const eval::Table2Runs table2_runs;
   const auto runs = eval::evaluate_loops(
-      {"tower5", "campus"}, 1, 1, o.azimuth_step_deg, [&](const eval::LoopRunMetrics& r) {
+      table2_runs.buildings, table2_runs.seeds, table2_runs.first_seed, o.azimuth_step_deg,
+      [&](const eval::LoopRunMetrics& r) {
         if (!o.quiet)
           std::fprintf(stderr, "%s tour seed %llu: ATE %.3f m with loops (%.3f without)\n",
                        r.building.c_str(), static_cast<unsigned long long>(r.seed),
@@ -133,7 +136,11 @@ void table2(const EvalPaperOptions& o, nlohmann::json& j) {
   const Column columns[] = {{"with_labels", 1.07, 0.60, &eval::LoopRunMetrics::with_labels},
                             {"without_labels", 1.27, 0.24, &eval::LoopRunMetrics::without_labels}};
   if (!o.json) {
-    std::printf("Table 2: loop detection, tower5 and campus tours (seed 1), Scan Context\n");
+    std::string tours;
+    for (const std::string& b : table2_runs.buildings) tours += (tours.empty() ? "" : ", ") + b;
+    std::printf("Table 2: loop detection, %s tours (%d seed(s) from %llu), Scan Context\n",
+                tours.c_str(), table2_runs.seeds,
+                static_cast<unsigned long long>(table2_runs.first_seed));
     std::printf("%-15s %-8s %-10s %-7s %-10s %-7s %s\n", "search", "ms", "precision", "recall",
                 "prec. ver", "rec. ver", "paper (ms, precision)");
   }

@@ -42,7 +42,7 @@ LoopDetector::LoopDetector(LoopDetector&&) noexcept = default;
 LoopDetector& LoopDetector::operator=(LoopDetector&&) noexcept = default;
 
 LoopDetector::Tree& LoopDetector::tree_of(int label) {
-  auto& tree = trees_[config_.use_floor_labels ? label : 0];
+  auto& tree = trees_[tree_key(label)];
   if (!tree) tree = std::make_unique<Tree>(&contexts_, config_.context.rings);
   return *tree;
 }
@@ -59,7 +59,7 @@ std::optional<LoopCandidate> LoopDetector::add_and_query(std::size_t id, double 
     pending_.pop_front();
   }
   std::optional<LoopCandidate> best;
-  const auto found = trees_.find(config_.use_floor_labels ? floor_label : 0);
+  const auto found = trees_.find(tree_key(floor_label));
   if (found != trees_.end() && found->second->data.members.size() > 0) {
     const Tree& tree = *found->second;
     const std::size_t k =

@@ -107,4 +107,14 @@ LoopSearch search_loops(const std::vector<KeyframeRecord>& keyframes,
   return out;
 }
 
+void add_loop_factors(graph::PoseGraph& graph, const std::vector<VerifiedLoop>& loops,
+                      const LoopClosureConfig& c) {
+  graph::Matrix6d information = graph::Matrix6d::Zero();
+  information.topLeftCorner<3, 3>().diagonal().setConstant(1 / std::pow(c.rotation_sigma_rad, 2));
+  information.bottomRightCorner<3, 3>().diagonal().setConstant(1 /
+                                                               std::pow(c.translation_sigma_m, 2));
+  for (const VerifiedLoop& l : loops)
+    graph.add_loop(l.match, l.query, l.match_to_query, information);
+}
+
 }  // namespace munes::mapping

@@ -234,13 +234,7 @@ MapResult Mapper::finish(bool use_pressure,
       floor_of[k] = places[k].floor, before[k] = built.graph.pose(k);
     LoopSearch loops = search_loops(keyframes_, floor_of, before, sum.sensor_height_m,
                                     config_.baro.tracker.storey_m, config_.loops);
-    graph::Matrix6d information = graph::Matrix6d::Zero();
-    information.topLeftCorner<3, 3>().diagonal().setConstant(
-        1 / std::pow(config_.loops.rotation_sigma_rad, 2));
-    information.bottomRightCorner<3, 3>().diagonal().setConstant(
-        1 / std::pow(config_.loops.translation_sigma_m, 2));
-    for (const VerifiedLoop& l : loops.accepted)
-      built.graph.add_loop(l.match, l.query, l.match_to_query, information);
+    add_loop_factors(built.graph, loops.accepted, config_.loops);
     if (!loops.accepted.empty())
       sum.optimisation = built.graph.optimize(config_.graph.max_iterations);
     sum.loop_candidates = loops.candidates.size();

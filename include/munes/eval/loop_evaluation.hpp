@@ -37,6 +37,15 @@ struct LoopRunMetrics {
   double ate_without_loops_m = 0;
 };
 
+/// The runs of the paper's Table 2 as munes measures it: the tours of the
+/// building of five identical floors (the hard case for loop closure) and
+/// of the campus building, one seed each.
+struct Table2Runs {
+  std::vector<std::string> buildings{"tower5", "campus"};
+  int seeds = 1;
+  std::uint64_t first_seed = 1;
+};
+
 /// Tours of each building and seed, mapped once, searched with and without
 /// floor labels; two runs at a time.
 std::vector<LoopRunMetrics> evaluate_loops(

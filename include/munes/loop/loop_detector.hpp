@@ -57,6 +57,8 @@ class LoopDetector {
     int label = 0;
   };
   struct Tree;
+  /// The tree a label searches: its own, or the one of all without labels.
+  int tree_key(int label) const { return config_.use_floor_labels ? label : 0; }
   Tree& tree_of(int label);
 
   LoopDetectorConfig config_;

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "munes/graph/pose_graph.hpp"
 #include "munes/io/map_folder.hpp"
 #include "munes/loop/loop_detector.hpp"
 #include "munes/mapping/keyframe_store.hpp"
@@ -63,5 +64,10 @@ struct LoopSearch {
 LoopSearch search_loops(const std::vector<KeyframeRecord>& keyframes,
                         const std::vector<int>& labels, const std::vector<Eigen::Isometry3d>& poses,
                         double floor_below_m, double storey_m, const LoopClosureConfig& config);
+
+/// The verified loops as robust factors (PoseGraph::add_loop) with the
+/// configured sigmas.
+void add_loop_factors(graph::PoseGraph& graph, const std::vector<VerifiedLoop>& loops,
+                      const LoopClosureConfig& config);
 
 }  // namespace munes::mapping
