@@ -15,6 +15,11 @@ namespace {
 
 using munes::loop::LevelPoint;
 
+// The descriptors of one query read a cloud the mapper has just levelled,
+// so it is in the cache: the timed loops cycle through a few clouds only
+// (cycling through all of them times the memory bus instead).
+constexpr std::size_t kHotClouds = 4;
+
 // Keyframe clouds of 20 s of building1's tour, levelled (the mount is level).
 const std::vector<std::vector<LevelPoint>>& clouds() {
   static const std::vector<std::vector<LevelPoint>> out = [] {
@@ -39,13 +44,35 @@ void BM_ScanContext(benchmark::State& state) {
   const auto& c = clouds();
   std::size_t i = 0, points = 0;
   for (auto _ : state) {
-    const auto& cloud = c[i++ % c.size()];
+    const auto& cloud = c[i++ % kHotClouds];
     points += cloud.size();
     benchmark::DoNotOptimize(munes::loop::make_scan_context(cloud, 0.75));
   }
   state.counters["points"] = static_cast<double>(points) / state.iterations();
 }
 BENCHMARK(BM_ScanContext)->Unit(benchmark::kMicrosecond);
+
+void BM_WallImage(benchmark::State& state) {
+  const auto& c = clouds();
+  std::size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(munes::loop::make_wall_image(c[i++ % kHotClouds], 0.75));
+}
+BENCHMARK(BM_WallImage)->Unit(benchmark::kMicrosecond);
+
+// One candidate's walls laid on the query's: a keyframe against one 1 s older.
+void BM_PlaceOffset(benchmark::State& state) {
+  const auto& c = clouds();
+  std::vector<munes::loop::WallImage> images;
+  for (const auto& cloud : c) images.push_back(munes::loop::make_wall_image(cloud, 0.75));
+  std::size_t i = 10;
+  for (auto _ : state) {
+    const std::size_t q = i++ % images.size();
+    benchmark::DoNotOptimize(munes::loop::place_offset(
+        images[q], images[(q + images.size() - 10) % images.size()], 0.0));
+  }
+}
+BENCHMARK(BM_PlaceOffset)->Unit(benchmark::kMicrosecond);
 
 void BM_LoopQuery(benchmark::State& state) {
   const auto& c = clouds();
@@ -58,14 +85,17 @@ void BM_LoopQuery(benchmark::State& state) {
         Eigen::AngleAxisf(0.37f * k, Eigen::Vector3f::UnitZ()).toRotationMatrix();
     std::vector<LevelPoint> pts;
     for (const LevelPoint& p : c[k % c.size()]) pts.push_back(turn * p);
-    detector.add_and_query(id++, t, t, 1, munes::loop::make_scan_context(pts, 0.75));
+    detector.add_and_query(id++, t, t, 1, munes::loop::make_scan_context(pts, 0.75),
+                           munes::loop::make_wall_image(pts, 0.75));
   }
   t += 1000;  // every one of them outside the exclusion window
   std::size_t i = 0, found = 0;
   for (auto _ : state) {
     t += 1;
-    const auto candidate = detector.add_and_query(
-        id++, t, t, 1, munes::loop::make_scan_context(c[i++ % c.size()], 0.75));
+    const auto& cloud = c[i++ % kHotClouds];
+    const auto candidate =
+        detector.add_and_query(id++, t, t, 1, munes::loop::make_scan_context(cloud, 0.75),
+                               munes::loop::make_wall_image(cloud, 0.75));
     found += candidate.has_value();
   }
   state.counters["found"] = static_cast<double>(found) / state.iterations();

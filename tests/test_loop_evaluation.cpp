@@ -17,6 +17,8 @@ TEST(LoopEvaluation, PrecisionAndRecallCountTrueRevisitsOnly) {
     run.ground_truth.push_back(p);
     map.folder.keyframes.push_back(p);
     map.folder.trajectory.push_back(p);
+    // Keyframes 27-31 were on no floor (as on stairs): neither queries nor matches.
+    map.loop_queried.push_back(t < 27 || t > 31);
   }
   io::MapLoop right, wrong, refused;
   right.t_query = 80, right.t_match = 20, right.accepted = true;   // both at x = 20
@@ -27,7 +29,7 @@ TEST(LoopEvaluation, PrecisionAndRecallCountTrueRevisitsOnly) {
 
   const mapping::LoopClosureConfig config;  // exclusion: 30 s and 10 m
   const eval::LoopDetectionMetrics m = eval::loop_metrics(map, run, config);
-  EXPECT_EQ(m.queries, 101u);
+  EXPECT_EQ(m.queries, 96u);
   EXPECT_EQ(m.detections, 3u);
   EXPECT_EQ(m.true_detections, 2u);
   EXPECT_EQ(m.accepted, 1u);
@@ -35,10 +37,11 @@ TEST(LoopEvaluation, PrecisionAndRecallCountTrueRevisitsOnly) {
   EXPECT_DOUBLE_EQ(m.precision_verified, 1.0);
   // The way back from t = 65 on passes within 2 m of a keyframe more than
   // 30 s and 10 m older (t = 65 at x = 35 against t = 33 at x = 33; at
-  // t = 64 the nearest such keyframe, t = 34, is exactly 30 s older).
-  EXPECT_EQ(m.matchable, 36u);
-  EXPECT_DOUBLE_EQ(m.recall, 2.0 / 36.0);
-  EXPECT_DOUBLE_EQ(m.recall_verified, 1.0 / 36.0);
+  // t = 64 the nearest such keyframe, t = 34, is exactly 30 s older), but
+  // for t = 71 at x = 29, whose keyframes within 2 m were not queried.
+  EXPECT_EQ(m.matchable, 35u);
+  EXPECT_DOUBLE_EQ(m.recall, 2.0 / 35.0);
+  EXPECT_DOUBLE_EQ(m.recall_verified, 1.0 / 35.0);
   EXPECT_DOUBLE_EQ(m.time_ms, 0.1);
   EXPECT_NEAR(m.ate_m, 0.0, 1e-9);
 }

@@ -96,8 +96,10 @@ struct Stream {
   std::vector<std::size_t> visit(std::uint64_t place, int label, int n = 8) {
     std::vector<std::size_t> ids;
     for (int k = 0; k < n; ++k) {
-      found.push_back(
-          detector.add_and_query(next, t, path, label, context_of(place, 0.5 * k - 2, 0, 0.1 * k)));
+      const std::vector<LevelPoint> pts = seen_from(place_points(place), 0.5 * k - 2, 0, 0.1 * k);
+      found.push_back(detector.add_and_query(next, t, path, label,
+                                             make_scan_context(pts, kSensorHeight),
+                                             make_wall_image(pts, kSensorHeight)));
       ids.push_back(next++);
       t += 1, path += 0.5;
     }

@@ -41,11 +41,15 @@ LoopDetectionMetrics loop_metrics(const mapping::MapResult& result,
     for (const io::MapLoop& l : *result.folder.loops) by_query[l.t_query] = &l;
   const auto& ex = config.detector;
   std::size_t found = 0, found_verified = 0;
+  const auto queried = [&](std::size_t k) {
+    return k < result.loop_queried.size() && result.loop_queried[k];
+  };
   for (std::size_t q = 0; q < kf.size(); ++q) {
+    if (!queried(q)) continue;
     ++m.queries;
     bool matchable = false;
     for (std::size_t c = 0; c < q && !matchable; ++c)
-      matchable = kf[q].stamp - kf[c].stamp > ex.exclude_recent_s &&
+      matchable = queried(c) && kf[q].stamp - kf[c].stamp > ex.exclude_recent_s &&
                   path[q] - path[c] > ex.exclude_path_m && same_place(where[q], where[c], radius);
     m.matchable += matchable;
     const auto it = by_query.find(kf[q].stamp);

@@ -156,6 +156,9 @@ void write_map_folder(const std::string& dir, const MapFolder& m) {
                     {"fitness", l.fitness},
                     {"rms_m", l.rms_m},
                     {"yaw_deg", l.yaw_deg},
+                    {"offset_m", l.offset_m},
+                    {"wall_overlap", l.wall_overlap},
+                    {"wall_runner_up", l.wall_runner_up},
                     {"correction_m", l.correction_m},
                     {"accepted", l.accepted},
                     {"reason", l.reason}});

@@ -1,5 +1,6 @@
 #include "munes/loop/loop_detector.hpp"
 
+#include <algorithm>
 #include <nanoflann.hpp>
 
 namespace munes::loop {
@@ -47,9 +48,31 @@ LoopDetector::Tree& LoopDetector::tree_of(int label) {
   return *tree;
 }
 
+std::optional<LoopCandidate> LoopDetector::best_by_walls(
+    std::vector<std::pair<ContextMatch, std::size_t>> matches, std::size_t id,
+    const WallImage& walls) const {
+  std::sort(matches.begin(), matches.end(),
+            [](const auto& a, const auto& b) { return a.first.distance < b.first.distance; });
+  if (matches.size() > static_cast<std::size_t>(config_.wall_checks))
+    matches.resize(config_.wall_checks);
+  std::optional<LoopCandidate> best;
+  for (const auto& [m, position] : matches) {
+    const double yaw = shift_yaw(m.shift, config_.context);
+    const PlaceOffset o = place_offset(walls, walls_[position], yaw, config_.walls);
+    const bool ridge = o.runner_up > config_.max_runner_up * o.overlap;
+    if (o.overlap < config_.min_wall_overlap || o.offset.norm() > config_.max_offset_m ||
+        (ridge && m.distance > config_.ridge_distance_threshold))
+      continue;
+    if (!best || o.overlap > best->walls.overlap)
+      best = LoopCandidate{id, entries_[position].id, m.distance, o.yaw_rad, o};
+  }
+  return best;
+}
+
 std::optional<LoopCandidate> LoopDetector::add_and_query(std::size_t id, double stamp,
                                                          double path_m, int floor_label,
-                                                         ScanContext context) {
+                                                         ScanContext context, WallImage walls) {
+  if (config_.use_floor_labels && floor_label == kNoFloorLabel) return std::nullopt;
   // Older keyframes that have left the exclusion window become searchable.
   while (!pending_.empty()) {
     const Entry& e = entries_[pending_.front()];
@@ -58,7 +81,7 @@ std::optional<LoopCandidate> LoopDetector::add_and_query(std::size_t id, double 
     tree_of(e.label).add(pending_.front());
     pending_.pop_front();
   }
-  std::optional<LoopCandidate> best;
+  std::vector<std::pair<ContextMatch, std::size_t>> matches;
   const auto found = trees_.find(tree_key(floor_label));
   if (found != trees_.end() && found->second->data.members.size() > 0) {
     const Tree& tree = *found->second;
@@ -72,13 +95,13 @@ std::optional<LoopCandidate> LoopDetector::add_and_query(std::size_t id, double 
     for (std::size_t n = 0; n < result.size(); ++n) {
       const std::size_t position = tree.data.members[nearest[n]];
       const ContextMatch m = compare(context, contexts_[position], config_.context);
-      if (m.distance <= config_.distance_threshold && (!best || m.distance < best->distance))
-        best = LoopCandidate{id, entries_[position].id, m.distance,
-                             shift_yaw(m.shift, config_.context)};
+      if (m.distance <= config_.distance_threshold) matches.push_back({m, position});
     }
   }
+  std::optional<LoopCandidate> best = best_by_walls(std::move(matches), id, walls);
   entries_.push_back({id, stamp, path_m, floor_label});
   contexts_.push_back(std::move(context));
+  walls_.push_back(std::move(walls));
   pending_.push_back(entries_.size() - 1);
   return best;
 }

@@ -21,14 +21,13 @@ Eigen::Matrix3d tilt_of(const Eigen::Isometry3d& pose) {
   return yaw_rotation(-yaw_of(pose)) * pose.linear();
 }
 
-loop::ScanContext context_of(const KeyframeRecord& k, const Eigen::Isometry3d& pose,
-                             double floor_below_m, const loop::ScanContextConfig& c) {
+// The keyframe's points turned level (z up), the sensor at the origin.
+std::vector<loop::LevelPoint> level_points(const KeyframeRecord& k, const Eigen::Isometry3d& pose) {
   const Eigen::Matrix3f tilt = tilt_of(pose).cast<float>();
   std::vector<loop::LevelPoint> pts;
   pts.reserve(k.points.size());
   for (const LocalPoint& p : k.points) pts.push_back(tilt * Eigen::Vector3f(p.x, p.y, p.z));
-  const double below = std::isfinite(k.height_above_floor) ? k.height_above_floor : floor_below_m;
-  return loop::make_scan_context(pts, below, c);
+  return pts;
 }
 
 std::vector<Eigen::Vector3d> cloud_of(const KeyframeRecord& k) {
@@ -48,6 +47,9 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
   io::MapLoop out;
   out.t_query = q.stamp, out.t_match = m.stamp, out.distance = c.distance;
   out.yaw_deg = c.yaw_rad * 180 / M_PI;
+  out.offset_m = c.walls.offset.norm();
+  out.wall_overlap = c.walls.overlap;
+  out.wall_runner_up = c.walls.runner_up;
   if (std::abs(Tq.translation().z() - Tm.translation().z()) > cfg.max_altitude_storeys * storey_m) {
     out.reason = "altitudes differ by more than half a storey";
     return out;
@@ -90,14 +92,20 @@ LoopSearch search_loops(const std::vector<KeyframeRecord>& keyframes,
   LoopSearch out;
   if (!cfg.enabled) return out;
   loop::LoopDetector detector(cfg.detector);
+  out.queried.assign(keyframes.size(), false);
   double path = 0;
   for (std::size_t k = 0; k < keyframes.size(); ++k) {
     if (k > 0) path += (poses[k].translation() - poses[k - 1].translation()).norm();
+    if (cfg.detector.use_floor_labels && labels[k] == loop::kNoFloorLabel) continue;
+    out.queried[k] = true;
     const auto t0 = Clock::now();
-    loop::ScanContext context =
-        context_of(keyframes[k], poses[k], floor_below_m, cfg.detector.context);
+    const std::vector<loop::LevelPoint> points = level_points(keyframes[k], poses[k]);
+    const double height = keyframes[k].height_above_floor;
+    const double below = std::isfinite(height) ? height : floor_below_m;
     const std::optional<loop::LoopCandidate> c =
-        detector.add_and_query(k, keyframes[k].stamp, path, labels[k], std::move(context));
+        detector.add_and_query(k, keyframes[k].stamp, path, labels[k],
+                               loop::make_scan_context(points, below, cfg.detector.context),
+                               loop::make_wall_image(points, below, cfg.detector.walls));
     out.query_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     if (!c) continue;
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();

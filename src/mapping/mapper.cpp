@@ -230,8 +230,10 @@ MapResult Mapper::finish(bool use_pressure,
   if (config_.loops.enabled) {
     std::vector<int> floor_of(keyframes_.size());
     std::vector<Eigen::Isometry3d> before(keyframes_.size());
-    for (std::size_t k = 0; k < keyframes_.size(); ++k)
-      floor_of[k] = places[k].floor, before[k] = built.graph.pose(k);
+    for (std::size_t k = 0; k < keyframes_.size(); ++k) {
+      floor_of[k] = places[k].on_floor ? places[k].floor : loop::kNoFloorLabel;
+      before[k] = built.graph.pose(k);
+    }
     LoopSearch loops = search_loops(keyframes_, floor_of, before, sum.sensor_height_m,
                                     config_.baro.tracker.storey_m, config_.loops);
     add_loop_factors(built.graph, loops.accepted, config_.loops);
@@ -241,6 +243,7 @@ MapResult Mapper::finish(bool use_pressure,
     sum.loops_accepted = loops.accepted.size();
     if (!loops.query_ms.empty()) sum.loop_query_ms = median(loops.query_ms);
     loop_records = std::move(loops.candidates);
+    out.loop_queried = std::move(loops.queried);
   }
   sum.factors = built.graph.counts();
 

@@ -17,7 +17,8 @@ struct LoopDetectionMetrics {
   /// Detections whose keyframes truly stand within `true_radius_m` on one
   /// floor, over all detections; recall: queries with such a detection over
   /// the queries that have a true match among older keyframes outside the
-  /// exclusion window. _verified: the same for the accepted loops.
+  /// exclusion window (with labels, the queries and matches are the
+  /// keyframes on a floor). _verified: the same for the accepted loops.
   double precision = 0, recall = 0, precision_verified = 0, recall_verified = 0;
   std::size_t queries = 0, matchable = 0, detections = 0, true_detections = 0;
   std::size_t accepted = 0, true_accepted = 0;

@@ -69,6 +69,9 @@ struct MapLoop {
   double fitness = 0;               ///< share of the query's points matched by the registration
   double rms_m = 0;                 ///< the registration's point-to-plane RMS [m]
   double yaw_deg = 0;               ///< query's heading minus the match's, from the descriptor
+  double offset_m = 0;      ///< the keyframes' separation from their walls' top views [m]
+  double wall_overlap = 0;  ///< share of the query's wall cells on the match's walls there
+  double wall_runner_up = 0;  ///< the best share 2 m or more from there (a ridge: near overlap)
   double correction_m = 0;  ///< how far the registration moved the query from the map's estimate
   bool accepted = false;
   std::string reason;  ///< why it was refused; empty when accepted

@@ -53,11 +53,13 @@ struct VerifiedLoop {
 struct LoopSearch {
   std::vector<io::MapLoop> candidates;  ///< every candidate, verified or refused
   std::vector<VerifiedLoop> accepted;
-  std::vector<double> query_ms;  ///< per keyframe: descriptor and search, one core [ms]
+  std::vector<double> query_ms;  ///< per query: descriptors and search, one core [ms]
+  std::vector<bool> queried;     ///< per keyframe: a query (with labels, those on a floor)
 };
 
 /// Every keyframe queried in time order (its tree holds the older keyframes
-/// of `labels[k]`'s floor outside the exclusion window). `poses`: the map's
+/// of `labels[k]`'s floor outside the exclusion window; with labels, those
+/// labelled loop::kNoFloorLabel are not queried). `poses`: the map's
 /// keyframe poses before loop closure; `floor_below_m` the sensor's height
 /// above the floor where a keyframe did not see it; `storey_m` the height of
 /// a storey.

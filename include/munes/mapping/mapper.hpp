@@ -121,6 +121,8 @@ struct MapResult {
   io::MapFolder folder;    ///< poses and points in the map frame
   baro::FloorTrack track;  ///< floors and transitions as tracked (pressure or the LiDAR's z)
   std::vector<StampedPose> odometry;  ///< every accepted scan, odometry frame
+  /// Per keyframe: queried by the loop search (empty when loops are off).
+  std::vector<bool> loop_queried;
   MappingSummary summary;
 };
 
