@@ -23,14 +23,20 @@ void check_common(int seeds, double azimuth_step_deg) {
 }
 
 void print_progress(const eval::MappingRunMetrics& m) {
+  if (std::isfinite(m.ate_without_loops_m))
+    std::fprintf(stderr, "%s %s seed %llu: ATE %.3f m with loops, %.3f m without\n",
+                 m.building.c_str(), m.scenario.c_str(), static_cast<unsigned long long>(m.seed),
+                 m.munes.ate_m, m.ate_without_loops_m);
   std::fprintf(stderr,
                "%s %s seed %llu: %.0f s, elevation err %.3f m (LiDAR only %.3f m), ATE %.3f m "
-               "(%.3f m), floors %zu%s, tilt %.3f deg, ground std %.3f m, %.1f s\n",
+               "(%.3f m), floors %zu%s, tilt %.3f deg, ground std %.3f m, loops %zu (%zu false), "
+               "%.1f s\n",
                m.building.c_str(), m.scenario.c_str(), static_cast<unsigned long long>(m.seed),
                m.duration_s, m.munes.elevation_error_m, m.lidar_only.elevation_error_m,
                m.munes.ate_m, m.lidar_only.ate_m, m.munes.floors,
                m.munes.floors_match ? "" : " (labels wrong)", m.munes.max_tilt_deg,
-               m.munes.max_ground_std_m, m.wall_s);
+               m.munes.max_ground_std_m, m.munes.loops_accepted, m.munes.false_loops_accepted,
+               m.wall_s);
 }
 
 nlohmann::json run_json(const eval::MappingRunMetrics& r) {
@@ -43,7 +49,9 @@ nlohmann::json run_json(const eval::MappingRunMetrics& r) {
                           {"floors", m.floors},
                           {"floors_match", m.floors_match},
                           {"transitions", m.transitions},
-                          {"elevators", m.elevators}};
+                          {"elevators", m.elevators},
+                          {"loops_accepted", m.loops_accepted},
+                          {"false_loops_accepted", m.false_loops_accepted}};
   };
   return {{"building", r.building},
           {"scenario", r.scenario},
@@ -51,6 +59,7 @@ nlohmann::json run_json(const eval::MappingRunMetrics& r) {
           {"duration_s", r.duration_s},
           {"munes", metrics(r.munes)},
           {"lidar_only", metrics(r.lidar_only)},
+          {"ate_without_loops_m", number(r.ate_without_loops_m)},
           {"wall_s", r.wall_s}};
 }
 

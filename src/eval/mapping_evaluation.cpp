@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 
+#include "munes/eval/loop_evaluation.hpp"
 #include "munes/eval/trajectory_metrics.hpp"
 #include "munes/mapping/map_assembly.hpp"
 #include "munes/sim/building.hpp"
@@ -54,6 +55,11 @@ MapMetrics map_metrics(const mapping::MapResult& result, const sim::BuildingSpec
   m.floors = f.floors.size();
   m.transitions = f.transitions.size();
   m.elevators = f.elevators.size();
+  if (f.loops) {
+    const LoopDetectionMetrics loops = loop_metrics(result, run, mapping::LoopClosureConfig{});
+    m.loops_accepted = loops.accepted;
+    m.false_loops_accepted = loops.accepted - loops.true_accepted;
+  }
 
   // Table 1's elevation error.
   const auto& segments = run.motion.segments;
@@ -165,6 +171,12 @@ std::vector<MappingRunMetrics> evaluate_mapping(const MappingEvaluationOptions& 
         m.lidar_only = map_metrics(mapper.finish(false), spec, run, job.scenario);
         m.wall_s =
             wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+        if (mc.loops.enabled) {  // the same run's map without them, for comparison
+          mapping::LoopClosureConfig off = mc.loops;
+          off.enabled = false;
+          mapper.set_loop_closure(off);
+          m.ate_without_loops_m = map_metrics(mapper.finish(true), spec, run, job.scenario).ate_m;
+        }
         if (o.on_run) {
           const std::lock_guard<std::mutex> lock(report);
           o.on_run(m);

@@ -4,6 +4,7 @@
 // floor's altitude, tilt and flatness, with and without the barometer.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct MapMetrics {
   double max_ground_std_m = 0;  ///< largest floor's ground-point spread about its plane
   std::size_t floors = 0, transitions = 0, elevators = 0;
   bool floors_match = true;  ///< the map's floor labels are the floors visited
+  /// Loops accepted into the graph (when loops were closed), and those of
+  /// them whose keyframes truly stand more than 2 m apart or on two floors.
+  std::size_t loops_accepted = 0, false_loops_accepted = 0;
 };
 
 struct MappingRunMetrics {
@@ -36,6 +40,8 @@ struct MappingRunMetrics {
   MapMetrics munes;       ///< LiDAR and barometer
   MapMetrics lidar_only;  ///< the same odometry, the barometer ignored
   double wall_s = 0;      ///< mapping (both maps), without the simulation
+  /// With loop closure on: the ATE of the same run's map without it [m]; NaN otherwise.
+  double ate_without_loops_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Metrics of a map (`result`, map frame anywhere) against a simulated run.
