@@ -3,13 +3,24 @@
 #include <gtest/gtest.h>
 
 #include "munes/eval/loop_evaluation.hpp"
+#include "munes/eval/mapping_evaluation.hpp"
+#include "munes/sim/building.hpp"
 #include "support/run_cli.hpp"
 
 using namespace munes;
 
-TEST(LoopEvaluation, PrecisionAndRecallCountTrueRevisitsOnly) {
+namespace {
+
+struct Walk {
   sim::SimulationResult run;
   mapping::MapResult map;
+};
+
+// Three detections: a true one accepted, a false one refused, a true one refused.
+Walk walk() {
+  Walk w;
+  sim::SimulationResult& run = w.run;
+  mapping::MapResult& map = w.map;
   for (int t = 0; t <= 100; ++t) {
     StampedPose p;
     p.stamp = t;
@@ -26,7 +37,13 @@ TEST(LoopEvaluation, PrecisionAndRecallCountTrueRevisitsOnly) {
   refused.t_query = 90, refused.t_match = 11;                      // x = 10 against 11: true
   map.folder.loops = std::vector<io::MapLoop>{right, wrong, refused};
   map.summary.loop_query_ms = 0.1;
+  return w;
+}
 
+}  // namespace
+
+TEST(LoopEvaluation, PrecisionAndRecallCountTrueRevisitsOnly) {
+  const auto [run, map] = walk();
   const mapping::LoopClosureConfig config;  // exclusion: 30 s and 10 m
   const eval::LoopDetectionMetrics m = eval::loop_metrics(map, run, config);
   EXPECT_EQ(m.queries, 96u);
@@ -44,6 +61,18 @@ TEST(LoopEvaluation, PrecisionAndRecallCountTrueRevisitsOnly) {
   EXPECT_DOUBLE_EQ(m.recall_verified, 1.0 / 35.0);
   EXPECT_DOUBLE_EQ(m.time_ms, 0.1);
   EXPECT_NEAR(m.ate_m, 0.0, 1e-9);
+}
+
+TEST(LoopEvaluation, MapMetricsCountTheFalseLoopsAccepted) {
+  auto [run, map] = walk();
+  const sim::BuildingSpec spec = sim::building_preset("building1");
+  eval::MapMetrics m = eval::map_metrics(map, spec, run, "same-floor");
+  EXPECT_EQ(m.loops_accepted, 1u);
+  EXPECT_EQ(m.false_loops_accepted, 0u);
+  (*map.folder.loops)[1].accepted = true;  // x = 15 against 40
+  m = eval::map_metrics(map, spec, run, "same-floor");
+  EXPECT_EQ(m.loops_accepted, 2u);
+  EXPECT_EQ(m.false_loops_accepted, 1u);
 }
 
 TEST(LoopEvaluation, ATableThePaperDoesNotHaveIsAnInputError) {
