@@ -59,9 +59,8 @@ std::optional<LoopCandidate> LoopDetector::best_by_walls(
   for (const auto& [m, position] : matches) {
     const double yaw = shift_yaw(m.shift, config_.context);
     const PlaceOffset o = place_offset(walls, walls_[position], yaw, config_.walls);
-    const bool ridge = o.runner_up > config_.max_runner_up * o.overlap;
     if (o.overlap < config_.min_wall_overlap || o.offset.norm() > config_.max_offset_m ||
-        (ridge && m.distance > config_.ridge_distance_threshold))
+        o.runner_up > config_.max_runner_up * o.overlap)
       continue;
     if (!best || o.overlap > best->walls.overlap)
       best = LoopCandidate{id, entries_[position].id, m.distance, o.yaw_rad, o};

@@ -39,11 +39,10 @@ struct LoopDetectorConfig {
   double max_offset_m = 1.5;
   /// Where another translation 2 m away fits nearly as well (the best
   /// share times this or more), the walls are a ridge: a corridor seen from
-  /// anywhere along it, which the walls cannot place ...
+  /// anywhere along it, which the walls cannot place and the descriptor
+  /// cannot either (uniform corridors 20-30 m apart give near-identical
+  /// grids): no match.
   double max_runner_up = 0.85;
-  /// ... and only a near-identical descriptor can (the corridor's ends and
-  /// openings within its 20 m seen at the same ranges).
-  double ridge_distance_threshold = 0.05;
   /// A keyframe this recent is not a loop: the odometry still holds it, and
   /// its grid matches the query's only because the robot has hardly moved.
   /// Both must hold to be a candidate [s], [m].
