@@ -125,10 +125,10 @@ void table1(const EvalPaperOptions& o, nlohmann::json& j) {
         t.munes.floor_altitude_error_m);
 }
 
-// The paper's Table 2: loop detection on eval::Table2Runs' tours, with and
+// The paper's Table 2: loop detection on eval::table2_runs()' tours, with and
 // without floor labels.
 void table2(const EvalPaperOptions& o, nlohmann::json& j) {
-  const eval::Table2Runs table2_runs;
+  const eval::Table2Runs table2_runs = eval::table2_runs();
   const auto runs = eval::evaluate_loops(
       table2_runs.buildings, table2_runs.seeds, table2_runs.first_seed, o.azimuth_step_deg,
       [&](const eval::LoopRunMetrics& r) {

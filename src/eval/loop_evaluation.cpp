@@ -70,6 +70,24 @@ LoopDetectionMetrics loop_metrics(const mapping::MapResult& result,
   return m;
 }
 
+// The tours of the building of five identical floors (the hard case for
+// loop closure) and of the campus building, one seed each.
+Table2Runs table2_runs() { return {{"tower5", "campus"}, 1, 1}; }
+
+AcceptedLoops accepted_loops(const mapping::MapResult& result, const sim::SimulationResult& run,
+                             double radius) {
+  AcceptedLoops out;
+  if (!result.folder.loops) return out;
+  const Trajectory truth(run.ground_truth);
+  for (const io::MapLoop& l : *result.folder.loops)
+    if (l.accepted) {
+      ++out.accepted;
+      out.false_accepted +=
+          !same_place(truth.pose_at(l.t_query).position, truth.pose_at(l.t_match).position, radius);
+    }
+  return out;
+}
+
 std::vector<LoopRunMetrics> evaluate_loops(
     const std::vector<std::string>& buildings, int seeds, std::uint64_t first_seed,
     double azimuth_step_deg, const std::function<void(const LoopRunMetrics&)>& on_run) {

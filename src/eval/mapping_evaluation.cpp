@@ -55,11 +55,9 @@ MapMetrics map_metrics(const mapping::MapResult& result, const sim::BuildingSpec
   m.floors = f.floors.size();
   m.transitions = f.transitions.size();
   m.elevators = f.elevators.size();
-  if (f.loops) {
-    const LoopDetectionMetrics loops = loop_metrics(result, run, mapping::LoopClosureConfig{});
-    m.loops_accepted = loops.accepted;
-    m.false_loops_accepted = loops.accepted - loops.true_accepted;
-  }
+  const AcceptedLoops loops = accepted_loops(result, run);
+  m.loops_accepted = loops.accepted;
+  m.false_loops_accepted = loops.false_accepted;
 
   // Table 1's elevation error.
   const auto& segments = run.motion.segments;

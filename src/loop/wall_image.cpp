@@ -10,11 +10,16 @@ namespace {
 constexpr int kN = WallImageConfig::kCells;
 using Rows = std::array<std::uint64_t, kN>;
 
-// The cell of coordinate v on a grid of `cell` centred on the sensor; out
-// of the grid: -1.
+// Coordinate v in cells from the corner of a grid of `cells` cells of
+// `cell` centred on the sensor: on the grid in [0, cells).
+float grid_coordinate(float v, float cell, int cells) { return v / cell + cells / 2; }
+
+bool on_grid(float g, int cells) { return g >= 0 && g < cells; }  // false for NaN
+
+// The cell of coordinate v; out of the grid: -1.
 int cell_of(float v, float cell, int cells) {
-  const int i = static_cast<int>(std::floor(v / cell)) + cells / 2;
-  return i >= 0 && i < cells ? i : -1;
+  const float g = grid_coordinate(v, cell, cells);
+  return on_grid(g, cells) ? static_cast<int>(g) : -1;
 }
 
 std::uint64_t shifted(std::uint64_t row, int dx) { return dx >= 0 ? row << dx : row >> -dx; }
@@ -62,16 +67,16 @@ WallImage make_wall_image(const std::vector<LevelPoint>& points, double floor_be
                           const WallImageConfig& c) {
   WallImage image;
   constexpr int kFine = 2 * kN;  // the fine grid's side: half cells
-  const float per_fine = static_cast<float>(2 / c.cell_m), fine = 1 / per_fine;
+  const float fine = static_cast<float>(c.cell_m / 2);
   const float low = static_cast<float>(c.min_height_m - floor_below_m);
   const float high = static_cast<float>(c.max_height_m - floor_below_m);
   std::array<std::uint64_t, 2 * kFine> seen{};  // kFine rows of two words
-  // Without branches: a point outside the band or the grid sets no bit
-  // (heights at random either side of a bound defeat the predictor).
+  // Without branches: a point off the band or the grid sets no bit. Wall
+  // heights fall either side of the band's bounds at random, which a branch
+  // predictor cannot follow (38 against 24 us a keyframe).
   for (const LevelPoint& p : points) {
-    const float gx = p.x() * per_fine + kN, gy = p.y() * per_fine + kN;
-    // The comparisons also refuse NaN.
-    const bool in = p.z() >= low && p.z() <= high && gx >= 0 && gx < kFine && gy >= 0 && gy < kFine;
+    const float gx = grid_coordinate(p.x(), fine, kFine), gy = grid_coordinate(p.y(), fine, kFine);
+    const bool in = p.z() >= low && p.z() <= high && on_grid(gx, kFine) && on_grid(gy, kFine);
     const int fx = in ? static_cast<int>(gx) : 0, fy = in ? static_cast<int>(gy) : 0;
     seen[2 * fy + fx / 64] |= std::uint64_t{in} << (fx % 64);
   }

@@ -31,6 +31,14 @@ LoopDetectionMetrics loop_metrics(const mapping::MapResult& result,
                                   const mapping::LoopClosureConfig& config,
                                   double true_radius_m = 2.0);
 
+/// The loops a map accepted into its graph (result.folder.loops), and
+/// those whose keyframes do not truly stand within `true_radius_m` on one floor.
+struct AcceptedLoops {
+  std::size_t accepted = 0, false_accepted = 0;
+};
+AcceptedLoops accepted_loops(const mapping::MapResult& result, const sim::SimulationResult& run,
+                             double true_radius_m = 2.0);
+
 struct LoopRunMetrics {
   std::string building;
   std::uint64_t seed = 0;
@@ -38,14 +46,13 @@ struct LoopRunMetrics {
   double ate_without_loops_m = 0;
 };
 
-/// The runs of the paper's Table 2 as munes measures it: the tours of the
-/// building of five identical floors (the hard case for loop closure) and
-/// of the campus building, one seed each.
+/// The runs of the paper's Table 2 as munes measures it (loop_evaluation.cpp).
 struct Table2Runs {
-  std::vector<std::string> buildings{"tower5", "campus"};
+  std::vector<std::string> buildings;
   int seeds = 1;
   std::uint64_t first_seed = 1;
 };
+Table2Runs table2_runs();
 
 /// Tours of each building and seed, mapped once, searched with and without
 /// floor labels; two runs at a time.
