@@ -64,7 +64,17 @@ target_link_libraries(munes_rosbag PUBLIC Eigen3::Eigen PRIVATE munes_ros_deps)
 
 # ---------------------------------------------------------------- CLI
 file(GLOB MUNES_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
-add_executable(munes_cli ${MUNES_CLI_SOURCES})
+# The report's page template (HTML, CSS, JavaScript), compiled in.
+file(GLOB MUNES_REPORT_ASSETS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/report/*)
+string(REPLACE ";" "|" MUNES_REPORT_ASSET_LIST "${MUNES_REPORT_ASSETS}")
+set(MUNES_REPORT_HEADER ${CMAKE_BINARY_DIR}/generated/munes_report_assets.hpp)
+add_custom_command(
+  OUTPUT ${MUNES_REPORT_HEADER}
+  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${MUNES_REPORT_ASSET_LIST}" -DOUTPUT=${MUNES_REPORT_HEADER}
+          -P ${CMAKE_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${MUNES_REPORT_ASSETS} ${CMAKE_SOURCE_DIR}/cmake/EmbedText.cmake
+  VERBATIM)
+add_executable(munes_cli ${MUNES_CLI_SOURCES} ${MUNES_REPORT_HEADER})
 set_target_properties(munes_cli PROPERTIES OUTPUT_NAME munes)
 target_link_libraries(munes_cli PRIVATE munes munes_rosbag)
 if(TARGET CLI11::CLI11)

@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)  # the browser tests read Chromium's PNG screenshots
 include(GoogleTest)
 
 # One test binary per file, named after it.
@@ -12,6 +13,9 @@ foreach(src ${MUNES_TEST_SOURCES})
     MUNES_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     MUNES_REAL_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data/real"
     MUNES_CLI="$<TARGET_FILE:munes_cli>")
+  if(name STREQUAL "test_report")
+    target_link_libraries(${name} PRIVATE ZLIB::ZLIB)
+  endif()
   add_dependencies(${name} munes_cli)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 300)

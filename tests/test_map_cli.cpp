@@ -75,7 +75,8 @@ const fs::path& tour_map() {
     const fs::path out = tour_run() / "map";
     const auto r =
         test::run_cli("map -q --bag " + (tour_run() / "run.bag").string() + " --out " +
-                      out.string() + " --start-floor 1 --initial-pose " + initial_pose(tour_run()));
+                      out.string() + " --start-floor 1 --initial-pose " + initial_pose(tour_run()) +
+                      " --out-bag " + (tour_run() / "result.bag").string());
     EXPECT_EQ(r.code, 0) << r.out;
     return out;
   }();
@@ -84,8 +85,9 @@ const fs::path& tour_map() {
 
 TEST(MapCli, WritesEveryFileAndTheyReadBack) {
   const fs::path& d = tour_map();
-  for (const char* f : {"map.pcd", "ground.pcd", "trajectory.tum", "keyframes.tum", "floors.json",
-                        "transitions.json", "elevators.json", "stairs.json", "summary.json"})
+  for (const char* f :
+       {"map.pcd", "ground.pcd", "trajectory.tum", "keyframes.tum", "floors.json",
+        "transitions.json", "elevators.json", "stairs.json", "summary.json", "altitude.csv"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
   for (const auto& entry : fs::directory_iterator(d))
     EXPECT_NE(entry.path().extension(), ".part") << "a temporary file was left: " << entry.path();
@@ -122,6 +124,52 @@ TEST(MapCli, WritesEveryFileAndTheyReadBack) {
                     " --est " + (d / "trajectory.tum").string());
   ASSERT_EQ(ate.code, 0) << ate.out;
   EXPECT_LT(nlohmann::json::parse(ate.out)["ate"]["rmse_m"].get<double>(), 0.15);
+}
+
+// The result bag as Debian's rosbag reads it (tests/support/read_result_bag.py).
+TEST(MapCli, TheResultBagReadsBackWithRosbag) {
+  const fs::path& map = tour_map();
+  const auto r =
+      test::run_shell("/usr/bin/python3 " MUNES_SOURCE_DIR "/tests/support/read_result_bag.py " +
+                      (tour_run() / "result.bag").string() + " 2>&1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& topics = j["topics"];
+  const io::MapFolder folder = io::read_map_folder(map.string());
+  auto expect = [&](const char* topic, const char* type, bool latched) {
+    ASSERT_TRUE(topics.contains(topic)) << topic;
+    EXPECT_EQ(topics[topic]["type"], type) << topic;
+    EXPECT_EQ(topics[topic]["latched"].get<bool>(), latched) << topic;
+    if (topics[topic].contains("frames"))
+      EXPECT_EQ(topics[topic]["frames"], nlohmann::json::array({"map"})) << topic;
+  };
+  expect("/munes/map", "sensor_msgs/PointCloud2", true);
+  expect("/munes/path", "nav_msgs/Path", true);
+  expect("/munes/objects", "visualization_msgs/MarkerArray", true);
+  expect("/munes/pose", "geometry_msgs/PoseStamped", false);
+  expect("/munes/floor", "std_msgs/Int32", false);
+  expect("/munes/transitions", "std_msgs/String", false);
+  EXPECT_EQ(topics["/munes/map"]["width"].get<std::size_t>(), folder.map.size());
+  EXPECT_EQ(topics["/munes/map"]["fields"],
+            nlohmann::json::array({"x", "y", "z", "intensity", "ring", "floor"}));
+  EXPECT_EQ(topics["/munes/path"]["poses"].get<std::size_t>(), folder.trajectory.size());
+  EXPECT_EQ(topics["/munes/pose"]["count"].get<std::size_t>(), folder.trajectory.size());
+  EXPECT_EQ(j["floors"], nlohmann::json::array({1, 2}));
+  EXPECT_EQ(topics["/munes/transitions"]["kinds"], nlohmann::json::array({"stairs", "elevator"}));
+  EXPECT_EQ(topics["/munes/objects"]["markers"], nlohmann::json::array({"elevators", "stairs"}));
+  // About one floor label a second over the recording.
+  const double duration = folder.trajectory.back().stamp - folder.trajectory.front().stamp;
+  EXPECT_NEAR(topics["/munes/floor"]["count"].get<double>(), duration, 0.05 * duration + 3);
+}
+
+TEST(MapCli, TheResultBagNeverOverwritesTheRecording) {
+  const fs::path bag = tour_run() / "run.bag";
+  const auto size = fs::file_size(bag);
+  const auto r = test::run_cli("map -q --bag " + bag.string() + " --out " +
+                               (work_dir() / "never").string() + " --out-bag " + bag.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--out-bag must not be the input bag"), std::string::npos) << r.out;
+  EXPECT_EQ(fs::file_size(bag), size);
 }
 
 // Total time and whether a ride is in an itinerary, from `plan --json`.

@@ -36,6 +36,7 @@ int run_simulate(const SimulateOptions& o);
 
 struct DemoOptions {
   std::string out = "build/demo";
+  bool quiet = false;
 };
 int run_demo(const DemoOptions& o);
 /// `munes eval traj`: ATE and KITTI-style RPE of an estimate against ground
@@ -154,6 +155,7 @@ struct MapOptions {
   bool loops = false;
   bool no_floor_labels = false;  ///< loop search among all keyframes (Table 2's ablation)
   bool force = false;
+  std::string out_bag;  ///< also the result as a ROS1 bag (io/result_bag.hpp)
   int start_floor = 0;  ///< label of the floor the recording starts on
   std::vector<double>
       initial_pose;  ///< x y z [m] roll pitch yaw [deg] of the first scan; empty: origin

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "munes/core/error.hpp"
 #include "munes/core/version.hpp"
+#include "report.hpp"
 
 namespace {
 
@@ -73,9 +74,29 @@ int main(int argc, char** argv) {
 
   // munes demo
   DemoOptions demo;
-  auto* demo_cmd = app.add_subcommand("demo", "simulate building1's tour and summarise it");
+  auto* demo_cmd = app.add_subcommand(
+      "demo", "the whole system on building1's simulated tour: map, plans, evaluation, report");
   demo_cmd->add_option("--out", demo.out, "output folder")->capture_default_str();
+  demo_cmd->add_flag("-q,--quiet", demo.quiet, "print nothing but errors");
   demo_cmd->callback([&] { code = run_demo(demo); });
+
+  // munes report
+  ReportOptions report;
+  auto* report_cmd =
+      app.add_subcommand("report", "one self-contained HTML page of a map, its routes and errors");
+  report_cmd->add_option("--map", report.map_dir, "map folder (munes map)")->required();
+  report_cmd->add_option("--plan", report.plans, "itinerary JSON (munes plan --json); repeatable");
+  report_cmd->add_option("--truth", report.truth_dir,
+                         "ground-truth folder (munes simulate --out) for the evaluation tables");
+  report_cmd->add_option("--out", report.out, "HTML file to write")->required();
+  report_cmd->add_option("--max-points", report.max_points, "points in the 3D view at most")
+      ->capture_default_str();
+  report_cmd->add_option(
+      "--three-dir", report.three_dir,
+      "three.js folder (default $MUNES_THREE_DIR or /usr/share/javascript/three)");
+  report_cmd->add_flag("--force", report.force, "overwrite an existing file");
+  report_cmd->add_flag("-q,--quiet", report.quiet, "print nothing but errors");
+  report_cmd->callback([&] { code = run_report(report); });
   // munes eval <what>: a parent so that other evaluations join as siblings.
   auto* eval = app.add_subcommand("eval", "evaluate results against ground truth");
   eval->require_subcommand(1);
@@ -249,6 +270,8 @@ int main(int argc, char** argv) {
   map_cmd->add_flag("--no-floor-labels", map.no_floor_labels,
                     "search loops among all keyframes, not only those of the same floor");
   map_cmd->add_flag("--force", map.force, "write into an existing, non-empty folder");
+  map_cmd->add_option("--out-bag", map.out_bag,
+                      "also write the result as a ROS1 bag for RViz (map, path, floor, objects)");
   map_cmd->add_option("--start-floor", map.start_floor, "label of the floor the recording starts on")
       ->capture_default_str();
   map_cmd->add_option("--initial-pose", map.initial_pose,

@@ -10,11 +10,14 @@
 
 #include "bag_stream.hpp"
 #include "commands.hpp"
+#include "map_recording.hpp"
 #include "mount.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/map_folder.hpp"
+#include "munes/io/result_bag.hpp"
 #include "munes/mapping/mapper.hpp"
+#include "progress.hpp"
 
 namespace munes::cli {
 namespace {
@@ -23,6 +26,8 @@ namespace fs = std::filesystem;
 volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void on_interrupt(int) { g_interrupted = 1; }
 
+void warn(const std::string& m) { std::fprintf(stderr, "munes: warning: %s\n", m.c_str()); }
+
 void check_output_folder(const MapOptions& o) {
   std::error_code ec;
   if (fs::exists(o.out, ec) && !fs::is_directory(o.out, ec))
@@ -30,6 +35,12 @@ void check_output_folder(const MapOptions& o) {
   if (fs::equivalent(o.out, o.bag, ec)) throw InputError("--out must not be the input bag");
   if (fs::is_directory(o.out, ec) && !fs::is_empty(o.out, ec) && !o.force)
     throw InputError("output folder '" + o.out + "' exists and is not empty (--force overwrites)");
+  if (!o.out_bag.empty()) {
+    if (fs::equivalent(o.out_bag, o.bag, ec))
+      throw InputError("--out-bag must not be the input bag");
+    if (fs::exists(o.out_bag, ec) && !o.force)
+      throw InputError("--out-bag '" + o.out_bag + "' exists (--force overwrites)");
+  }
 }
 
 nlohmann::json summary_json(const mapping::MapResult& r, double wall_s, double recording_s,
@@ -82,20 +93,7 @@ nlohmann::json summary_json(const mapping::MapResult& r, double wall_s, double r
 
 }  // namespace
 
-int run_map(const MapOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
-  check_output_folder(o);
-  const io::BagInfo info = io::read_bag_info(o.bag);
-  std::uint64_t expected = 0, pressure = 0;
-  for (const io::BagTopicInfo& t : info.topics) {
-    if (t.topic == o.scan_topic) expected = t.count;
-    if (t.topic == o.pressure_topic) pressure = t.count;
-  }
-  if (expected == 0) throw InputError("bag '" + o.bag + "' has no messages on " + o.scan_topic);
-  auto warn = [](const std::string& m) { std::fprintf(stderr, "munes: warning: %s\n", m.c_str()); };
-  if (pressure == 0 && !o.no_pressure)
-    warn("bag has no messages on " + o.pressure_topic + ": mapping with the LiDAR alone");
-
+mapping::MappingConfig mapping_config(const MapOptions& o) {
   mapping::MappingConfig config;
   config.use_pressure = !o.no_pressure;
   config.loops.enabled = o.loops;
@@ -103,22 +101,36 @@ int run_map(const MapOptions& o) {
   config.baro.start_floor = o.start_floor;
   if (!o.initial_pose.empty())
     config.first_pose = mount_from_option(o.initial_pose, "--initial-pose");
+  return config;
+}
+
+MappedRecording map_recording(const MapOptions& o, const mapping::MappingConfig& config) {
+  const auto start = std::chrono::steady_clock::now();
+  const io::BagInfo info = io::read_bag_info(o.bag);
+  std::uint64_t expected = 0, pressure = 0;
+  for (const io::BagTopicInfo& t : info.topics) {
+    if (t.topic == o.scan_topic) expected = t.count;
+    if (t.topic == o.pressure_topic) pressure = t.count;
+  }
+  if (expected == 0) throw InputError("bag '" + o.bag + "' has no messages on " + o.scan_topic);
+  if (pressure == 0 && config.use_pressure)
+    warn("bag has no messages on " + o.pressure_topic + ": mapping with the LiDAR alone");
+
   mapping::Mapper mapper(config, warn);
-  const bool progress = !o.quiet && isatty(2);
-  if (!o.quiet && !progress) std::fprintf(stderr, "map: reading %s\n", o.bag.c_str());
+  Progress progress("map: scans", o.quiet);
   io::BagReadOptions options;
   options.scan_topic = o.scan_topic;
   options.pressure_topic = o.pressure_topic;
   g_interrupted = 0;
   auto previous_int = std::signal(SIGINT, on_interrupt);
   auto previous_term = std::signal(SIGTERM, on_interrupt);
-  bool interrupted = false;
-  BagStream stream(o.bag, options, !o.no_pressure);
+  MappedRecording out;
+  BagStream stream(o.bag, options, config.use_pressure);
   BagStream::Item item;
   while (stream.next(&item)) {
     if (g_interrupted) {
       stream.stop();
-      interrupted = true;
+      out.interrupted = true;
       break;
     }
     if (const auto* p = std::get_if<PressureSample>(&item)) {
@@ -126,45 +138,49 @@ int run_map(const MapOptions& o) {
       continue;
     }
     mapper.add_scan(std::get<Scan>(item));
-    const std::size_t done = mapper.scans();
-    if (progress && (done % 50 == 0 || done == expected))
-      std::fprintf(stderr, "\rmap: scan %zu / %llu", done,
-                   static_cast<unsigned long long>(expected));
+    progress.update(mapper.scans(), expected);
   }
-  const io::BagReadReport report = stream.report();
+  progress.finish();
+  out.bag = stream.report();
   std::signal(SIGINT, previous_int);
   std::signal(SIGTERM, previous_term);
-  if (progress) std::fprintf(stderr, "\n");
-  if (interrupted)
+  if (out.interrupted)
     warn("interrupted: mapping the " + std::to_string(mapper.scans()) + " scans read");
-  for (const std::string& w : report.warnings) warn(w);
-  if (report.skipped_messages > 0)
-    warn(std::to_string(report.skipped_messages) + " corrupt or unreadable messages skipped");
-  if (!o.quiet && !progress) std::fprintf(stderr, "map: optimising and building the map\n");
-  mapping::MapResult result = mapper.finish();
-  for (const std::string& w : result.summary.warnings) warn(w);
+  for (const std::string& w : out.bag.warnings) warn(w);
+  if (out.bag.skipped_messages > 0)
+    warn(std::to_string(out.bag.skipped_messages) + " corrupt or unreadable messages skipped");
+  progress.note("map: optimising the pose graph and assembling the map");
+  out.result = mapper.finish();
+  for (const std::string& w : out.result.summary.warnings) warn(w);
 
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double recording =
-      result.folder.trajectory.empty()
-          ? 0.0
-          : result.folder.trajectory.back().stamp - result.folder.trajectory.front().stamp;
-  result.folder.summary_json =
-      summary_json(result, wall, recording, interrupted, report).dump(2) + "\n";
-  io::write_map_folder(o.out, result.folder);
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto& trajectory = out.result.folder.trajectory;
+  out.recording_s = trajectory.empty() ? 0.0 : trajectory.back().stamp - trajectory.front().stamp;
+  out.result.folder.summary_json =
+      summary_json(out.result, out.wall_s, out.recording_s, out.interrupted, out.bag).dump(2) +
+      "\n";
+  return out;
+}
+
+int run_map(const MapOptions& o) {
+  check_output_folder(o);
+  MappedRecording run = map_recording(o, mapping_config(o));
+  io::write_map_folder(o.out, run.result.folder);
+  if (!o.out_bag.empty()) io::write_result_bag(o.out_bag, run.result.folder);
   if (!o.quiet) {
-    const mapping::MappingSummary& s = result.summary;
+    const mapping::MappingSummary& s = run.result.summary;
     std::printf(
         "map: %zu scans, %zu keyframes, %zu floors, %zu transitions (%zu elevators, %zu "
         "stairs), %zu map points, %.1f s for %.1f s of recording (%.1fx real time) -> %s\n",
-        s.scans, s.keyframes, s.floors, s.transitions, s.elevators, s.stairs, s.map_points, wall,
-        recording, wall > 0 ? recording / wall : 0.0, o.out.c_str());
-    for (const io::MapFloor& f : result.folder.floors)
+        s.scans, s.keyframes, s.floors, s.transitions, s.elevators, s.stairs, s.map_points,
+        run.wall_s, run.recording_s, run.wall_s > 0 ? run.recording_s / run.wall_s : 0.0,
+        o.out.c_str());
+    for (const io::MapFloor& f : run.result.folder.floors)
       std::printf("  floor %d: altitude %+.3f m, %zu keyframes, tilt %.3f deg\n", f.index,
                   f.altitude_m, f.keyframes, f.tilt_deg);
+    if (!o.out_bag.empty()) std::printf("  result bag: %s\n", o.out_bag.c_str());
   }
-  return interrupted ? 130 : kOk;
+  return run.interrupted ? 130 : kOk;
 }
 
 }  // namespace munes::cli

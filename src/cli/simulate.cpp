@@ -16,6 +16,8 @@
 #include "munes/io/output_folder.hpp"
 #include "munes/io/tum.hpp"
 #include "munes/sim/true_map.hpp"
+#include "progress.hpp"
+#include "simulate_folder.hpp"
 
 namespace munes::cli {
 
@@ -46,15 +48,9 @@ sim::SimulationConfig to_config(const SimulateOptions& o) {
   return c;
 }
 
-struct Summary {
-  double duration = 0;
-  std::size_t scans = 0, points = 0, pressure = 0;
-  std::vector<int> floors;
-  std::map<std::string, int> transitions;
-  double seconds = 0;
-};
+}  // namespace
 
-Summary simulate_to_folder(const SimulateOptions& o) {
+SimulationSummary simulate_to_folder(const SimulateOptions& o) {
   const sim::BuildingSpec spec = sim::building_from_name_or_file(o.building);
   const sim::SimulationConfig cfg = to_config(o);
   if (o.out.empty()) throw InputError("--out is required");
@@ -73,19 +69,16 @@ Summary simulate_to_folder(const SimulateOptions& o) {
       map->add(s, [&](double t) { return sim::sensor_pose(*motion, cfg.mount, t - cfg.epoch); });
   };
   sink.on_pressure = [&](const PressureSample& p) { bag.write_pressure("/pressure", p); };
-  if (!o.quiet && isatty(2))
-    sink.on_progress = [](std::size_t done, std::size_t all) {
-      if (done % 50 == 0 || done == all)
-        std::fprintf(stderr, "\rsimulating: scan %zu / %zu", done, all);
-      if (done == all) std::fprintf(stderr, "\n");
-    };
+  Progress progress("simulate: scans", o.quiet);
+  sink.on_progress = [&](std::size_t done, std::size_t all) { progress.update(done, all); };
   const sim::SimulationResult r = sim::simulate(spec, cfg, sink);
   bag.close();
   io::write_tum(o.out + "/groundtruth.tum", r.ground_truth);
   io::write_file_atomically(o.out + "/segments.json", sim::segments_json(spec, cfg, r));
   io::write_file_atomically(o.out + "/building.yaml", sim::building_to_yaml(spec));
   if (map) io::write_map_folder(o.map_out, map->finish(r));
-  Summary s;
+  progress.finish();
+  SimulationSummary s;
   s.duration = r.motion.duration;
   s.scans = r.scans;
   s.points = r.points;
@@ -97,7 +90,9 @@ Summary simulate_to_folder(const SimulateOptions& o) {
   return s;
 }
 
-void print_summary(const SimulateOptions& o, const Summary& s) {
+namespace {
+
+void print_summary(const SimulateOptions& o, const SimulationSummary& s) {
   std::printf("building:         %s\n", o.building.c_str());
   if (o.route.empty())
     std::printf("scenario:         %s (seed %llu)\n", o.scenario.c_str(), o.seed);
@@ -121,23 +116,8 @@ void print_summary(const SimulateOptions& o, const Summary& s) {
 }  // namespace
 
 int run_simulate(const SimulateOptions& o) {
-  const Summary s = simulate_to_folder(o);
+  const SimulationSummary s = simulate_to_folder(o);
   if (!o.quiet) print_summary(o, s);
-  return kOk;
-}
-
-int run_demo(const DemoOptions& d) {
-  SimulateOptions o;
-  o.scenario = "tour";
-  o.building = "building1";
-  o.seed = 1;
-  o.out = d.out;
-  std::printf(
-      "munes demo: simulating the paper's building 1 (two floors 3.64 m apart), a tour by\n"
-      "stairs and elevator with a VLP-16 and a barometer, written as a ROS1 bag.\n\n");
-  const Summary s = simulate_to_folder(o);
-  print_summary(o, s);
-  std::printf("\nInspect it with: build/bin/munes bag info %s/run.bag\n", d.out.c_str());
   return kOk;
 }
 

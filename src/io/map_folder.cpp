@@ -1,7 +1,11 @@
 #include "munes/io/map_folder.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "munes/core/error.hpp"
@@ -92,10 +96,91 @@ json records_of(const json& file, const std::string& key, const std::string& for
 constexpr const char* kTransitionsFormat = "munes.transitions/1";
 constexpr const char* kElevatorsFormat = "munes.elevators/1";
 constexpr const char* kStairsFormat = "munes.stairs/1";
+constexpr const char* kAltitudeHeader = "t_s,pressure_pa,altitude_m,floor";
+
+void write_altitude(const std::string& path, const std::vector<MapAltitude>& series) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << kAltitudeHeader << "\n";
+    char line[128];
+    for (const MapAltitude& a : series) {
+      if (std::isfinite(a.pressure_pa))
+        std::snprintf(line, sizeof line, "%.6f,%.3f,%.4f,%d\n", a.stamp, a.pressure_pa,
+                      a.altitude_m, a.floor);
+      else
+        std::snprintf(line, sizeof line, "%.6f,,%.4f,%d\n", a.stamp, a.altitude_m, a.floor);
+      out << line;
+    }
+  });
+}
+
+std::vector<MapAltitude> read_altitude(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind(kAltitudeHeader, 0) != 0)
+    throw InputError("map folder: '" + path + "' does not start with the header " +
+                     kAltitudeHeader);
+  std::vector<MapAltitude> out;
+  for (std::size_t row = 2; std::getline(in, line); ++row) {
+    if (line.empty()) continue;
+    MapAltitude a;
+    char pressure[64] = "";
+    // The pressure field may be empty: scan it as text.
+    if (std::sscanf(line.c_str(), "%lf,%63[^,],%lf,%d", &a.stamp, pressure, &a.altitude_m,
+                    &a.floor) == 4)
+      a.pressure_pa = std::strtod(pressure, nullptr);
+    else if (std::sscanf(line.c_str(), "%lf,,%lf,%d", &a.stamp, &a.altitude_m, &a.floor) == 3)
+      a.pressure_pa = std::numeric_limits<double>::quiet_NaN();
+    else
+      throw InputError("map folder: '" + path + "' line " + std::to_string(row) +
+                       " is not t_s,pressure_pa,altitude_m,floor");
+    out.push_back(a);
+  }
+  return out;
+}
+
 constexpr const char* kFloorsFormat = "munes.floors/1";
 constexpr const char* kLoopsFormat = "munes.loops/1";
 
 }  // namespace
+
+json transition_json(const MapTransition& t) {
+  return {{"t_start_s", t.t_start}, {"t_end_s", t.t_end}, {"from_floor", t.from_floor},
+          {"to_floor", t.to_floor}, {"dz_m", t.dz_m},     {"kind", t.kind}};
+}
+
+json elevator_json(const MapElevator& e) {
+  return {{"id", e.id},
+          {"x_m", e.x},
+          {"y_m", e.y},
+          {"yaw_deg", e.yaw_deg},
+          {"width_m", e.width_m},
+          {"depth_m", e.depth_m},
+          {"z_min_m", e.z_min},
+          {"z_max_m", e.z_max},
+          {"floors_served", e.floors_served},
+          {"floor_ground_z_m", e.floor_z},
+          {"rides", rides_json(e.rides)}};
+}
+
+json stairs_json(const MapStairs& s) {
+  return {{"id", s.id},
+          {"x_min_m", s.x_min},
+          {"y_min_m", s.y_min},
+          {"x_max_m", s.x_max},
+          {"y_max_m", s.y_max},
+          {"from_floor", s.from_floor},
+          {"to_floor", s.to_floor},
+          {"t_start_s", s.t_start},
+          {"t_end_s", s.t_end}};
+}
+
+json floor_json(const MapFloor& f) {
+  return {{"index", f.index},
+          {"altitude_m", f.altitude_m},
+          {"ground_z_m", f.ground_z_m},
+          {"keyframes", f.keyframes},
+          {"tilt_deg", f.tilt_deg}};
+}
 
 void write_map_folder(const std::string& dir, const MapFolder& m) {
   ensure_writable_folder(dir);
@@ -104,48 +189,17 @@ void write_map_folder(const std::string& dir, const MapFolder& m) {
   write_tum(dir + "/trajectory.tum", m.trajectory);
   if (!m.keyframes.empty()) write_tum(dir + "/keyframes.tum", m.keyframes);
   json tr = json::array();
-  for (const auto& t : m.transitions)
-    tr.push_back({{"t_start_s", t.t_start},
-                  {"t_end_s", t.t_end},
-                  {"from_floor", t.from_floor},
-                  {"to_floor", t.to_floor},
-                  {"dz_m", t.dz_m},
-                  {"kind", t.kind}});
+  for (const auto& t : m.transitions) tr.push_back(transition_json(t));
   write_json(dir + "/transitions.json", {{"format", kTransitionsFormat}, {"transitions", tr}});
   json el = json::array();
-  for (const auto& e : m.elevators)
-    el.push_back({{"id", e.id},
-                  {"x_m", e.x},
-                  {"y_m", e.y},
-                  {"yaw_deg", e.yaw_deg},
-                  {"width_m", e.width_m},
-                  {"depth_m", e.depth_m},
-                  {"z_min_m", e.z_min},
-                  {"z_max_m", e.z_max},
-                  {"floors_served", e.floors_served},
-                  {"floor_ground_z_m", e.floor_z},
-                  {"rides", rides_json(e.rides)}});
+  for (const auto& e : m.elevators) el.push_back(elevator_json(e));
   write_json(dir + "/elevators.json",
              {{"format", kElevatorsFormat}, {"frame", "map"}, {"elevators", el}});
   json st = json::array();
-  for (const auto& s : m.stairs)
-    st.push_back({{"id", s.id},
-                  {"x_min_m", s.x_min},
-                  {"y_min_m", s.y_min},
-                  {"x_max_m", s.x_max},
-                  {"y_max_m", s.y_max},
-                  {"from_floor", s.from_floor},
-                  {"to_floor", s.to_floor},
-                  {"t_start_s", s.t_start},
-                  {"t_end_s", s.t_end}});
+  for (const auto& s : m.stairs) st.push_back(stairs_json(s));
   write_json(dir + "/stairs.json", {{"format", kStairsFormat}, {"frame", "map"}, {"stairs", st}});
   json fl = json::array();
-  for (const auto& f : m.floors)
-    fl.push_back({{"index", f.index},
-                  {"altitude_m", f.altitude_m},
-                  {"ground_z_m", f.ground_z_m},
-                  {"keyframes", f.keyframes},
-                  {"tilt_deg", f.tilt_deg}});
+  for (const auto& f : m.floors) fl.push_back(floor_json(f));
   write_json(dir + "/floors.json", {{"format", kFloorsFormat}, {"floors", fl}});
   if (m.loops) {
     json lo = json::array();
@@ -164,6 +218,7 @@ void write_map_folder(const std::string& dir, const MapFolder& m) {
                     {"reason", l.reason}});
     write_json(dir + "/loops.json", {{"format", kLoopsFormat}, {"frame", "map"}, {"loops", lo}});
   }
+  if (!m.altitude.empty()) write_altitude(dir + "/altitude.csv", m.altitude);
   if (!m.summary_json.empty()) write_file_atomically(dir + "/summary.json", m.summary_json);
 }
 
@@ -229,6 +284,7 @@ MapFolder read_map_folder(const std::string& dir) {
       floor.tilt_deg = f.value("tilt_deg", 0.0);
       m.floors.push_back(floor);
     });
+  if (fs::exists(dir + "/altitude.csv")) m.altitude = read_altitude(dir + "/altitude.csv");
   return m;
 }
 

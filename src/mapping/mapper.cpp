@@ -38,18 +38,45 @@ std::size_t count_gaps(const std::vector<PressureSample>& samples) {
 }
 
 // The track from the LiDAR's z when there is no barometer: stairs show, rides do not.
-baro::FloorTrack lidar_floor_track(const std::vector<ScanRecord>& scans,
-                                   const std::vector<transit::ScanCue>& cues,
-                                   const MappingConfig& config) {
+std::vector<baro::AltitudeSample> lidar_altitudes(const std::vector<ScanRecord>& scans) {
   std::vector<baro::AltitudeSample> altitudes;
   const double z0 = scans.front().odometry.translation().z();
   for (const ScanRecord& s : scans)
     altitudes.push_back({s.stamp, s.odometry.translation().z() - z0});
+  return altitudes;
+}
+
+baro::FloorTrack lidar_floor_track(const std::vector<baro::AltitudeSample>& altitudes,
+                                   const std::vector<transit::ScanCue>& cues,
+                                   const MappingConfig& config) {
   const auto tracker = baro::make_floor_tracker(baro::FloorMethod::kPlateau, config.baro.tracker,
                                                 {}, config.baro.start_floor);
   baro::FloorTrack track = tracker->track(altitudes);
   baro::classify_kinds(track.transitions, cues, config.baro.tracker.kind, config.scan_cues);
   return track;
+}
+
+// The altitude series the floors were found from, each sample with its floor
+// label and, where the barometer gave it, the pressure of the same stamp
+// (validation drops samples, so the two are matched by stamp).
+std::vector<io::MapAltitude> altitude_records(const std::vector<baro::AltitudeSample>& altitudes,
+                                              const std::vector<int>& floors,
+                                              std::vector<PressureSample> pressure) {
+  std::stable_sort(
+      pressure.begin(), pressure.end(),
+      [](const PressureSample& a, const PressureSample& b) { return a.stamp < b.stamp; });
+  std::vector<io::MapAltitude> out;
+  out.reserve(altitudes.size());
+  std::size_t p = 0;
+  for (std::size_t i = 0; i < altitudes.size(); ++i) {
+    const double t = altitudes[i].stamp;
+    while (p < pressure.size() && pressure[p].stamp < t) ++p;
+    const double pa = p < pressure.size() && pressure[p].stamp == t
+                          ? pressure[p].pressure_pa
+                          : std::numeric_limits<double>::quiet_NaN();
+    out.push_back({t, pa, altitudes[i].altitude_m, i < floors.size() ? floors[i] : 0});
+  }
+  return out;
 }
 
 // The car's movement as the barometer saw it: its speed, the fastest vertical
@@ -214,8 +241,11 @@ MapResult Mapper::finish(bool use_pressure,
     altitudes = std::move(baro.altitudes);
     remeasure_transitions(out.track, scans_, altitudes, config_.baro.tracker, config_.levels);
   } else {
-    out.track = lidar_floor_track(scans_, cues_.cues(), config_);
+    altitudes = lidar_altitudes(scans_);
+    out.track = lidar_floor_track(altitudes, cues_.cues(), config_);
   }
+  out.folder.altitude = altitude_records(altitudes, out.track.floor_per_sample,
+                                         use_pressure ? pressure_ : std::vector<PressureSample>{});
 
   // The graph.
   const std::vector<KeyframePlace> places =

@@ -75,7 +75,7 @@ Leg make_leg(const NavGraph& graph, const RoutePath& path, const CarFloors& cars
 }
 
 nlohmann::json itinerary_json(const std::vector<Leg>& legs, const std::vector<int>& order) {
-  nlohmann::json out;
+  nlohmann::json out{{"format", "munes.itinerary/1"}, {"frame", "map"}};
   double total = 0;
   out["legs"] = nlohmann::json::array();
   for (const Leg& leg : legs) {

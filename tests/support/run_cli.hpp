@@ -14,8 +14,8 @@ struct CliRun {
   std::string out;
 };
 
-inline CliRun run_cli(const std::string& args) {
-  const std::string command = std::string(MUNES_CLI) + " " + args + " 2>&1";
+/// A shell command line as it is; its stdout (and what it sends there).
+inline CliRun run_shell(const std::string& command) {
   FILE* pipe = popen(command.c_str(), "r");
   CliRun r;
   if (!pipe) return r;
@@ -24,6 +24,10 @@ inline CliRun run_cli(const std::string& args) {
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline CliRun run_cli(const std::string& args) {
+  return run_shell(std::string(MUNES_CLI) + " " + args + " 2>&1");
 }
 
 }  // namespace munes::test

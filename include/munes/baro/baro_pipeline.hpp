@@ -12,9 +12,9 @@ struct BaroOptions {
   SampleValidationParams validation;
   AltimeterParams altimeter;
   FloorTrackerParams tracker;
-  FloorMethod method = FloorMethod::kPlateau;
+  FloorMethod method = FloorMethod::kPlateau;  ///< floor tracker: plateau or threshold (Eq. 2)
   FloorTable known_floors;  ///< empty: floors are found as they come
-  int start_floor = 0;
+  int start_floor = 0;      ///< label of the floor the recording starts on
   /// Per-scan LiDAR cues (transit::ScanCueTracker); empty: the barometer alone tells the kind.
   std::vector<transit::ScanCue> scan_cues;
   transit::ScanCueConfig scan_cue_config;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "munes/core/types.hpp"
+#include "munes/io/map_folder.hpp"
 
 namespace munes::io {
 
@@ -37,6 +38,17 @@ struct BagInfo {
 /// for a missing, unreadable or truncated file.
 BagInfo read_bag_info(const std::string& path);
 
+/// A solid shown in RViz: a box or an upright cylinder, with a label.
+struct Marker {
+  std::string ns;  ///< group, e.g. "elevators"
+  int id = 0;
+  bool cylinder = false;
+  double x = 0, y = 0, z = 0;                 ///< centre [m]
+  double size_x = 1, size_y = 1, size_z = 1;  ///< extent [m]
+  double yaw_rad = 0;
+  float r = 1, g = 1, b = 1, a = 0.5f;
+};
+
 /// Writes a bag atomically: messages go to `<path>.part`, renamed to `path`
 /// by close(). A writer destroyed without close() removes the partial file,
 /// so a failed run never leaves a bag that looks whole.
@@ -54,7 +66,24 @@ class BagWriter {
   void write_pressure(const std::string& topic, const PressureSample& sample,
                       const std::string& frame_id = "barometer");
   /// nav_msgs/Path of the given poses (frame `map`), stamped `stamp`.
-  void write_path(const std::string& topic, double stamp, const std::vector<StampedPose>& poses);
+  /// `latched`: the connection is marked latched, as a latched publisher's
+  /// is, so `rosbag play` hands it to subscribers that join late (RViz).
+  void write_path(const std::string& topic, double stamp, const std::vector<StampedPose>& poses,
+                  bool latched = false);
+  /// sensor_msgs/PointCloud2 of map points in frame `map`: x y z intensity
+  /// (float32), ring (uint16), floor (int32), point_step 20.
+  void write_map_cloud(const std::string& topic, double stamp, const std::vector<MapPoint>& points,
+                       bool latched);
+  /// geometry_msgs/PoseStamped in frame `map`.
+  void write_pose(const std::string& topic, const StampedPose& pose);
+  /// std_msgs/Int32.
+  void write_int(const std::string& topic, double stamp, int value);
+  /// std_msgs/String.
+  void write_text(const std::string& topic, double stamp, const std::string& text,
+                  bool latched = false);
+  /// visualization_msgs/MarkerArray of boxes and cylinders in frame `map`.
+  void write_markers(const std::string& topic, double stamp, const std::vector<Marker>& markers,
+                     bool latched);
   void close();
 
  private:

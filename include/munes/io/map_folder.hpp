@@ -16,8 +16,11 @@
 //   loops.json            {format, loops: [{t_query_s, t_match_s, distance, fitness, rms_m,
 //                         yaw_deg, correction_m, accepted, reason}]}: every loop candidate
 //                         and its verification (written by `munes map` when it searched)
+//   altitude.csv          t_s,pressure_pa,altitude_m,floor: the altitude series the floors were
+//                         found from (pressure empty when the LiDAR's z stood in for it)
 //   summary.json          counts, timings, warnings (written by `munes map`)
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,6 +80,14 @@ struct MapLoop {
   std::string reason;  ///< why it was refused; empty when accepted
 };
 
+/// One sample of the altitude the floors were found from.
+struct MapAltitude {
+  double stamp = 0;        ///< [s]
+  double pressure_pa = 0;  ///< NaN: the altitude is the LiDAR's z, not the barometer's
+  double altitude_m = 0;   ///< above the start position (Eq. 1)
+  int floor = 0;           ///< the floor tracker's label
+};
+
 struct MapFloor {
   int index = 0;
   double altitude_m = 0;  ///< relative to the start floor
@@ -94,9 +105,16 @@ struct MapFolder {
   std::vector<MapElevator> elevators;
   std::vector<MapStairs> stairs;
   std::vector<MapFloor> floors;
+  std::vector<MapAltitude> altitude;          ///< empty: altitude.csv is not written
   std::optional<std::vector<MapLoop>> loops;  ///< none: loops.json is not written
   std::string summary_json;                   ///< empty: summary.json is not written
 };
+
+/// Records as transitions.json, elevators.json, stairs.json and floors.json hold them.
+nlohmann::json transition_json(const MapTransition& t);
+nlohmann::json elevator_json(const MapElevator& e);
+nlohmann::json stairs_json(const MapStairs& s);
+nlohmann::json floor_json(const MapFloor& f);
 
 /// Writes every file atomically; creates the folder.
 void write_map_folder(const std::string& dir, const MapFolder& map);

@@ -73,7 +73,7 @@ struct GraphConfig {
   double heading_gate_rad = 5.0 * 3.14159265358979 / 180;
   int heading_reference_keyframes = 20;
   double prior_sigma = 1e-4;  ///< on the first keyframe [rad], [m]
-  int max_iterations = 50;
+  int max_iterations = 50;    ///< of the pose graph's optimiser
 };
 
 struct MappingConfig {

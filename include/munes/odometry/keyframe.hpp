@@ -10,8 +10,8 @@
 namespace munes::odometry {
 
 struct KeyframeConfig {
-  double distance = 0.25;  ///< [m]
-  double angle_deg = 5.0;  ///< [deg]
+  double distance = 0.25;  ///< a new keyframe after moving this far [m]
+  double angle_deg = 5.0;  ///< ... or turning this much [deg]
 };
 
 /// How well a scan was registered.

@@ -13,8 +13,8 @@
 namespace munes::odometry {
 
 struct LocalMapConfig {
-  double voxel_size = 0.5;        ///< [m]
-  int max_points_per_voxel = 20;  ///< KISS-ICP's default
+  double voxel_size = 0.5;        ///< edge of the local map's voxels [m]
+  int max_points_per_voxel = 20;  ///< points a voxel keeps at most (KISS-ICP's default)
   /// Within a voxel [m]: spreads its points; a new point nearer than this
   /// to one is averaged into it (max_observations).
   double min_point_spacing = 0.15;

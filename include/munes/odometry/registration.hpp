@@ -14,7 +14,7 @@ struct RegistrationConfig {
   int max_iterations = 15;                ///< correspondence searches
   int inner_iterations = 3;               ///< Gauss-Newton steps on fixed matches
   double convergence_translation = 5e-4;  ///< [m] stop when a search round moves less
-  double convergence_rotation = 5e-5;     ///< [rad]
+  double convergence_rotation = 5e-5;     ///< [rad] ... or turns less
   /// Normalised eigenvalue below which a direction counts as unconstrained.
   /// Measured: rooms give >= 0.006 (roll and pitch: the floor is seen only
   /// beyond 2.8 m); a bare corridor along its axis < 0.002 at the full 60 m

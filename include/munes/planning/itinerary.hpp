@@ -43,7 +43,8 @@ Leg make_leg(const NavGraph& graph, const RoutePath& path, const CarFloors& cars
 /// The car floors after following path from cars_before.
 CarFloors cars_after(const NavGraph& graph, const RoutePath& path, CarFloors cars_before);
 
-/// The CLI's JSON (segment times counted from the start of the first leg): {"total_time_s", "legs":
+/// The CLI's JSON (segment times counted from the start of the first leg): {"format":
+/// "munes.itinerary/1", "frame": "map", "total_time_s", "legs":
 /// [{"from", "to", "time_s", "segments": [...]}], "order"}.
 nlohmann::json itinerary_json(const std::vector<Leg>& legs, const std::vector<int>& order);
 

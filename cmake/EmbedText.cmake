@@ -1,0 +1,25 @@
+# Writes OUTPUT, a header with each of INPUTS (a |-separated list) as a raw string
+# constant named after the file (report.js -> kReportJs): the report's page
+# template is compiled into the binary, so `munes report` needs no data files.
+set(content "#pragma once\n// Generated from src/cli/report/ by cmake/EmbedText.cmake; do not edit.\nnamespace munes::cli::assets {\n")
+string(REPLACE "|" ";" INPUTS "${INPUTS}")
+foreach(input IN LISTS INPUTS)
+  get_filename_component(name ${input} NAME)
+  string(REGEX REPLACE "[^A-Za-z0-9]" "_" id ${name})
+  string(MAKE_C_IDENTIFIER "k_${id}" id)
+  file(READ ${input} text)
+  # A raw string of at most ~64k characters a piece keeps every compiler content.
+  string(APPEND content "inline constexpr const char* ${id}[] = {\n")
+  string(LENGTH "${text}" length)
+  set(offset 0)
+  while(offset LESS length)
+    string(SUBSTRING "${text}" ${offset} 30000 piece)
+    string(APPEND content "R\"MUNES_EMBED(${piece})MUNES_EMBED\",\n")
+    math(EXPR offset "${offset} + 30000")
+  endwhile()
+  string(APPEND content "nullptr};\n")
+endforeach()
+string(APPEND content "}  // namespace munes::cli::assets\n")
+file(WRITE ${OUTPUT}.tmp "${content}")
+file(COPY_FILE ${OUTPUT}.tmp ${OUTPUT} ONLY_IF_DIFFERENT)
+file(REMOVE ${OUTPUT}.tmp)

@@ -1,0 +1,31 @@
+#pragma once
+// Headless Chromium (Debian's `chromium`) for the report's browser tests:
+// WebGL through SwiftShader, since test machines have no GPU.
+#include <string>
+
+#include "support/run_cli.hpp"
+
+namespace munes::test {
+
+inline std::string chromium_command(const std::string& flags, const std::string& page) {
+  return "timeout 180 chromium --headless --no-sandbox --disable-dev-shm-usage "
+         "--use-angle=swiftshader --enable-unsafe-swiftshader --no-first-run "
+         "--user-data-dir=$(mktemp -d) --virtual-time-budget=10000 " +
+         flags + " file://" + page;
+}
+
+/// The page's DOM after its scripts ran.
+inline CliRun chromium_dump_dom(const std::string& page) {
+  return run_shell(chromium_command("--dump-dom", page) + " 2>/dev/null");
+}
+
+/// A screenshot of the page's top `height` pixels.
+inline CliRun chromium_screenshot(const std::string& page, const std::string& png, int width,
+                                  int height) {
+  return run_shell(chromium_command("--screenshot=" + png + " --window-size=" +
+                                        std::to_string(width) + "," + std::to_string(height),
+                                    page) +
+                   " 2>&1");
+}
+
+}  // namespace munes::test

@@ -1,0 +1,80 @@
+// `munes demo` as a newcomer runs it (what `make demo` runs): the whole
+// system on building1's simulated tour, every output left behind, and the
+// paper's example choosing the elevator with the car at hand and the stairs
+// with the car upstairs, on the mapped navigation map.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/run_cli.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path work_dir() {
+  static const fs::path d = [] {
+    const fs::path p =
+        fs::temp_directory_path() / ("munes_test_demo_" + std::to_string(::getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+  }();
+  return d;
+}
+
+// The recording is large (a 1.4 GB bag): nothing of it outlives the test.
+struct RemoveWorkDir : ::testing::Environment {
+  void TearDown() override { fs::remove_all(work_dir()); }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new RemoveWorkDir);
+
+TEST(Demo, RunsTheWholeSystemAndLeavesEveryOutput) {
+  const fs::path out = work_dir() / "demo";
+  // stdout alone: the progress lines go to stderr and must not mix in.
+  const auto r = munes::test::run_shell(std::string(MUNES_CLI) + " demo --out " + out.string() +
+                                        " 2>/dev/null");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.find("scans:"), std::string::npos) << "progress on stdout";
+  for (const char* line : {"floor 1 -> 2: stairs", "floor 2 -> 1: elevator", "report: "})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+
+  for (const char* f :
+       {"recording/run.bag", "recording/groundtruth.tum", "map/map.pcd", "map/trajectory.tum",
+        "map/altitude.csv", "result.bag", "report.html", "plans/tour.json", "demo.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::ifstream in(out / "demo.json");
+  const nlohmann::json demo = nlohmann::json::parse(in);
+  EXPECT_EQ(demo["format"], "munes.demo/1");
+  EXPECT_EQ(demo["status"], "done");
+  ASSERT_EQ(demo["routes"].size(), 3u);
+  EXPECT_TRUE(demo["routes"][0]["rides"].get<bool>()) << "the car at hand: ride";
+  EXPECT_FALSE(demo["routes"][1]["rides"].get<bool>()) << "the car upstairs: stairs";
+  EXPECT_LT(demo["ate_m"].get<double>(), 0.1);
+  EXPECT_LT(demo["floor_altitude_error_m"].get<double>(), 0.1);
+  for (const auto& route : demo["routes"]) {
+    std::ifstream plan(out / route["file"].get<std::string>());
+    EXPECT_EQ(nlohmann::json::parse(plan)["format"], "munes.itinerary/1");
+  }
+
+  // A second run replaces the first's outputs.
+  const auto again = munes::test::run_cli("demo -q --out " + out.string());
+  EXPECT_EQ(again.code, 0) << again.out;
+  EXPECT_TRUE(again.out.empty()) << again.out;
+}
+
+TEST(Demo, RefusesAFolderThatIsNotAnEarlierDemos) {
+  const fs::path out = work_dir() / "someone-elses";
+  fs::create_directories(out);
+  std::ofstream(out / "notes.txt") << "keep me\n";
+  const auto r = munes::test::run_cli("demo -q --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("not an earlier demo"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "notes.txt"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
+}
+
+}  // namespace
