@@ -40,6 +40,7 @@ file(GLOB_RECURSE MUNES_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/voxel/*.cpp
      ${CMAKE_SOURCE_DIR}/src/planning/*.cpp
      ${CMAKE_SOURCE_DIR}/src/eval/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/config/*.cpp
      ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
 list(FILTER MUNES_LIB_SOURCES EXCLUDE REGEX "/src/io/rosbag/")
 add_library(munes STATIC ${MUNES_LIB_SOURCES})

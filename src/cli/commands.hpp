@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "munes/config/parameters.hpp"
+
 namespace munes::cli {
 
 /// Exit codes shared by every subcommand.
@@ -34,9 +36,13 @@ struct SimulateOptions {
 };
 int run_simulate(const SimulateOptions& o);
 
+/// Every subcommand with parameters takes `--config FILE`: main() reads it
+/// before the flags, so the flags' defaults are the file's and a flag given
+/// overrides it; the parameters without a flag come from here.
 struct DemoOptions {
   std::string out = "build/demo";
   bool quiet = false;
+  config::Parameters params;
 };
 int run_demo(const DemoOptions& o);
 /// `munes eval traj`: ATE and KITTI-style RPE of an estimate against ground
@@ -67,6 +73,7 @@ struct BaroCommandOptions {
   double window_s = 1.0;  ///< the window spans at most this long
   bool json = false;
   std::string out;  ///< JSON to this file (atomically); empty: stdout
+  config::Parameters params;
 };
 int run_baro(const BaroCommandOptions& o);
 
@@ -95,6 +102,7 @@ struct NavigationOptions {
   double door_time = 0.0;
   bool json = false;
   std::string svg_dir;
+  config::Parameters params;
 };
 
 struct PlanOptions {
@@ -142,6 +150,7 @@ struct OdometryOptions {
   double keyframe_distance = 0.25;  ///< [m]
   double keyframe_angle_deg = 5.0;
   bool quiet = false;
+  config::Parameters params;
 };
 int run_odometry(const OdometryOptions& o);
 
@@ -160,6 +169,7 @@ struct MapOptions {
   std::vector<double>
       initial_pose;  ///< x y z [m] roll pitch yaw [deg] of the first scan; empty: origin
   bool quiet = false;
+  config::Parameters params;
 };
 int run_map(const MapOptions& o);
 
@@ -184,6 +194,7 @@ struct EvalMapOptions {
   bool loops = false;
   bool json = false;
   bool quiet = false;
+  config::Parameters params;
 };
 int run_eval_map(const EvalMapOptions& o);
 
@@ -200,5 +211,8 @@ struct EvalOdometryOptions {
   bool quiet = false;
 };
 int run_eval_odometry(const EvalOdometryOptions& o);
+
+/// `munes config dump`: every parameter with its default, as --config reads it.
+int run_config_dump(const config::Parameters& params);
 
 }  // namespace munes::cli

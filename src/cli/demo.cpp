@@ -19,6 +19,7 @@
 #include "munes/planning/planner.hpp"
 #include "munes/planning/tour.hpp"
 #include "navigation_input.hpp"
+#include "option_defaults.hpp"
 #include "progress.hpp"
 #include "report.hpp"
 #include "simulate_folder.hpp"
@@ -85,8 +86,9 @@ PlannedRoute finish_route(std::string name, std::string file, std::vector<planni
   return r;
 }
 
-std::vector<PlannedRoute> plan_routes(const std::string& map_dir, const io::MapFolder& map) {
-  NavigationOptions nav;
+std::vector<PlannedRoute> plan_routes(const std::string& map_dir, const io::MapFolder& map,
+                                      const config::Parameters& params) {
+  NavigationOptions nav = navigation_options(params);
   nav.map_dir = map_dir;
   const voxel::NavigationMap navigation = load_navigation_map(nav);
   planning::Planner planner(navigation, planner_config(nav));
@@ -168,7 +170,7 @@ int run_demo(const DemoOptions& d) {
   sim.quiet = d.quiet;
   const SimulationSummary simulated = simulate_to_folder(sim);
 
-  MapOptions mo;
+  MapOptions mo = map_options(d.params);
   mo.bag = recording + "/run.bag";
   mo.out = map_dir;
   mo.quiet = d.quiet;
@@ -181,7 +183,7 @@ int run_demo(const DemoOptions& d) {
 
   Progress steps("demo", d.quiet);
   steps.note("demo: planning on the mapped navigation map");
-  const std::vector<PlannedRoute> routes = plan_routes(map_dir, map);
+  const std::vector<PlannedRoute> routes = plan_routes(map_dir, map, d.params);
   fs::create_directories(d.out + "/plans");
   std::vector<std::string> plan_files;
   for (const PlannedRoute& r : routes) {

@@ -204,6 +204,7 @@ int run_eval_map(const EvalMapOptions& o) {
   options.first_seed = o.first_seed;
   options.azimuth_step_deg = o.azimuth_step_deg;
   options.mount = mount_from_option(o.mount);
+  options.mapping = o.params.mapping;
   options.mapping.loops.enabled = o.loops;
   if (!o.quiet) options.on_run = print_progress;
   const std::vector<eval::MappingRunMetrics> runs = eval::evaluate_mapping(options);

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "munes/core/error.hpp"
 #include "munes/core/version.hpp"
+#include "option_defaults.hpp"
 #include "report.hpp"
 
 namespace {
@@ -23,15 +24,41 @@ void one_line_error(const std::string& what) {
 
 }  // namespace
 
+// -q/--quiet and -v/--verbose on every subcommand: --quiet keeps a command's
+// own field where it has one (no progress, no summary) and lowers the log
+// level to errors everywhere; --verbose logs debug messages.
+void add_verbosity(CLI::App* cmd) {
+  for (CLI::App* sub : cmd->get_subcommands([](CLI::App*) { return true; })) add_verbosity(sub);
+  if (cmd->get_parent() == nullptr) return;
+  auto quiet = [](std::int64_t) { spdlog::set_level(spdlog::level::err); };
+  if (CLI::Option* q = cmd->get_option_no_throw("--quiet"))
+    q->each([](const std::string&) { spdlog::set_level(spdlog::level::err); });
+  else
+    cmd->add_flag_function("-q,--quiet", quiet, "print only the results and errors");
+  if (!cmd->get_option_no_throw("--verbose"))
+    cmd->add_flag_function(
+        "-v,--verbose", [](std::int64_t) { spdlog::set_level(spdlog::level::debug); },
+        "log debug messages");
+}
+
 int main(int argc, char** argv) {
   using namespace munes::cli;
+  // --config FILE is read before the flags, so that a flag given overrides it.
+  munes::config::Parameters params;
+  try {
+    params = parameters_from_arguments(argc, argv);
+  } catch (const munes::InputError& e) {
+    one_line_error(e.what());
+    return kInputError;
+  }
+  std::string config_file;  // parsed again by CLI11 only to accept the flag
+  auto add_config = [&](CLI::App* cmd) {
+    cmd->add_option("--config", config_file,
+                    "YAML parameters (munes config dump writes them); flags given override it");
+  };
   CLI::App app{"munes: multifloor mapping and navigation including elevators and stairs"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("munes ") + munes::kVersion);
-  bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "log debug messages")->each([](const std::string&) {
-    spdlog::set_level(spdlog::level::debug);
-  });
 
   int code = kOk;
 
@@ -73,12 +100,21 @@ int main(int argc, char** argv) {
   simulate->callback([&] { code = run_simulate(sim); });
 
   // munes demo
-  DemoOptions demo;
+  DemoOptions demo = demo_options(params);
   auto* demo_cmd = app.add_subcommand(
       "demo", "the whole system on building1's simulated tour: map, plans, evaluation, report");
   demo_cmd->add_option("--out", demo.out, "output folder")->capture_default_str();
   demo_cmd->add_flag("-q,--quiet", demo.quiet, "print nothing but errors");
+  add_config(demo_cmd);
   demo_cmd->callback([&] { code = run_demo(demo); });
+
+  // munes config dump
+  auto* config_cmd = app.add_subcommand("config", "the parameters of every stage");
+  config_cmd->require_subcommand(1);
+  auto* dump = config_cmd->add_subcommand(
+      "dump", "print every parameter with its default and a comment (YAML, as --config reads)");
+  add_config(dump);
+  dump->callback([&] { code = run_config_dump(params); });
 
   // munes report
   ReportOptions report;
@@ -114,7 +150,7 @@ int main(int argc, char** argv) {
   traj->add_flag("--json", eval_traj.json, "print JSON");
   traj->callback([&] { code = run_eval_traj(eval_traj); });
   // munes baro
-  BaroCommandOptions baro;
+  BaroCommandOptions baro = baro_options(params);
   auto* baro_cmd =
       app.add_subcommand("baro", "floors and stairs/elevator transitions from pressure");
   auto* baro_csv = baro_cmd->add_option("--csv", baro.csv, "pressure log in CSV");
@@ -141,6 +177,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   baro_cmd->add_flag("--json", baro.json, "write JSON");
   baro_cmd->add_option("--out", baro.out, "JSON output file (default stdout)");
+  add_config(baro_cmd);
   baro_cmd->callback([&] { code = run_baro(baro); });
 
   EvalBaroSimOptions eval_baro;
@@ -198,17 +235,21 @@ int main(int argc, char** argv) {
     cmd->add_option("--svg", n.svg_dir, "write per-floor top views with the route to DIR");
   };
   PlanOptions plan;
+  plan.nav = navigation_options(params);
   auto* plan_cmd = app.add_subcommand("plan", "fastest route between two places, by elevator or stairs");
   add_navigation(plan_cmd, plan.nav);
   plan_cmd->add_option("--from", plan.from, "start F:x,y")->required();
   plan_cmd->add_option("--to", plan.to, "goal F:x,y")->required();
+  add_config(plan_cmd);
   plan_cmd->callback([&] { code = run_plan(plan); });
   TourCliOptions tour;
+  tour.nav = navigation_options(params);
   auto* tour_cmd = app.add_subcommand("tour", "visit several places in the fastest order (MF-TSP)");
   add_navigation(tour_cmd, tour.nav);
   tour_cmd->add_option("--stops", tour.stops_file, "YAML with stops: [\"F:x,y\", ...]")->required();
   tour_cmd->add_option("--order", tour.order, "optimal | fixed")->capture_default_str();
   tour_cmd->add_flag("--return", tour.return_to_start, "return to the first stop");
+  add_config(tour_cmd);
   tour_cmd->callback([&] { code = run_tour(tour); });
   EvalPaperOptions eval_paper;
   auto* epaper = eval->add_subcommand("paper", "the paper's tables beside munes' figures");
@@ -221,7 +262,7 @@ int main(int argc, char** argv) {
   epaper->add_flag("-q,--quiet", eval_paper.quiet, "no progress lines");
   epaper->callback([&] { code = run_eval_paper(eval_paper); });
 
-  EvalMapOptions eval_map;
+  EvalMapOptions eval_map = eval_map_options(params);
   auto* emap = eval->add_subcommand("map", "map simulated runs and compare with the ground truth");
   emap->add_option("--buildings", eval_map.buildings, "presets or YAML specs")->capture_default_str();
   emap->add_option("--scenarios", eval_map.scenarios, "stairs elevator same-floor tour")
@@ -236,6 +277,7 @@ int main(int argc, char** argv) {
   emap->add_flag("--loops", eval_map.loops, "close loops (Scan Context per floor)");
   emap->add_flag("--json", eval_map.json, "print JSON (every run)");
   emap->add_flag("-q,--quiet", eval_map.quiet, "no progress lines");
+  add_config(emap);
   emap->callback([&] { code = run_eval_map(eval_map); });
 
   EvalOdometryOptions eval_odom;
@@ -257,7 +299,7 @@ int main(int argc, char** argv) {
   eodom->callback([&] { code = run_eval_odometry(eval_odom); });
 
   // munes map
-  MapOptions map;
+  MapOptions map = map_options(params);
   auto* map_cmd = app.add_subcommand("map", "the multifloor map of a bag (LiDAR and barometer)");
   map_cmd->add_option("--bag", map.bag, "ROS1 bag with PointCloud2 scans and FluidPressure")
       ->required();
@@ -279,10 +321,11 @@ int main(int argc, char** argv) {
       ->expected(6)
       ->delimiter(',');
   map_cmd->add_flag("-q,--quiet", map.quiet, "print only warnings and errors");
+  add_config(map_cmd);
   map_cmd->callback([&] { code = run_map(map); });
 
   // munes odometry
-  OdometryOptions odom;
+  OdometryOptions odom = odometry_options(params);
   auto* odom_cmd = app.add_subcommand("odometry", "LiDAR odometry of a bag to a TUM trajectory");
   odom_cmd->add_option("--bag", odom.bag, "ROS1 bag with PointCloud2 scans")->required();
   odom_cmd->add_option("--out", odom.out, "output trajectory (TUM)")->required();
@@ -290,7 +333,9 @@ int main(int argc, char** argv) {
   odom_cmd->add_option("--keyframe-distance", odom.keyframe_distance, "[m]")->capture_default_str();
   odom_cmd->add_option("--keyframe-angle", odom.keyframe_angle_deg, "[deg]")->capture_default_str();
   odom_cmd->add_flag("-q,--quiet", odom.quiet, "print only warnings and errors");
+  add_config(odom_cmd);
   odom_cmd->callback([&] { code = run_odometry(odom); });
+  add_verbosity(&app);
 
   try {
     app.parse(argc, argv);

@@ -94,7 +94,7 @@ nlohmann::json summary_json(const mapping::MapResult& r, double wall_s, double r
 }  // namespace
 
 mapping::MappingConfig mapping_config(const MapOptions& o) {
-  mapping::MappingConfig config;
+  mapping::MappingConfig config = o.params.mapping;
   config.use_pressure = !o.no_pressure;
   config.loops.enabled = o.loops;
   config.loops.detector.use_floor_labels = !o.no_floor_labels;

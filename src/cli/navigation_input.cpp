@@ -19,7 +19,7 @@ voxel::NavigationMap load_navigation_map(const NavigationOptions& o) {
   if (!o.map_dir.empty()) {
     if (!(o.robot_radius >= 0)) throw InputError("--robot-radius must not be negative");
     if (o.max_ground_ring < 0) throw InputError("--max-ground-ring must not be negative");
-    voxel::MapVoxelizerOptions options;
+    voxel::MapVoxelizerOptions options = o.params.navigation;
     options.voxel_size = o.voxel_size;
     options.robot_radius = o.robot_radius;
     options.max_ground_ring = o.max_ground_ring;
@@ -33,7 +33,7 @@ voxel::NavigationMap load_navigation_map(const NavigationOptions& o) {
 }
 
 planning::PlannerConfig planner_config(const NavigationOptions& o) {
-  planning::PlannerConfig c;
+  planning::PlannerConfig c = o.params.planner;
   c.robot_speed = o.robot_speed;
   c.elevator_speed = o.elevator_speed;
   c.stairs_speed = o.stairs_speed;

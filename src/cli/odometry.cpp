@@ -23,7 +23,7 @@ int run_odometry(const OdometryOptions& o) {
     if (t.topic == o.scan_topic) expected = t.count;
   if (expected == 0) throw InputError("bag '" + o.bag + "' has no messages on " + o.scan_topic);
 
-  odometry::OdometryConfig config;
+  odometry::OdometryConfig config = o.params.mapping.odometry;
   config.keyframes.distance = o.keyframe_distance;
   config.keyframes.angle_deg = o.keyframe_angle_deg;
   config.keep_keyframes = false;

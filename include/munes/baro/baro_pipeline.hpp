@@ -12,7 +12,8 @@ struct BaroOptions {
   SampleValidationParams validation;
   AltimeterParams altimeter;
   FloorTrackerParams tracker;
-  FloorMethod method = FloorMethod::kPlateau;  ///< floor tracker: plateau or threshold (Eq. 2)
+  FloorMethod method =
+      FloorMethod::kPlateau;  ///< floor tracker: plateau, or threshold (the paper's rule)
   FloorTable known_floors;  ///< empty: floors are found as they come
   int start_floor = 0;      ///< label of the floor the recording starts on
   /// Per-scan LiDAR cues (transit::ScanCueTracker); empty: the barometer alone tells the kind.

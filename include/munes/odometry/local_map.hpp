@@ -35,7 +35,7 @@ struct LocalMapConfig {
   /// Spread across a far plane [m]: a wall seen head-on shows the 3 cm range
   /// noise (less when oblique), a flight of stairs fitted as one slope 4-5 cm.
   double max_far_plane_rms = 0.035;
-  int min_normal_neighbors = 6;
+  int min_normal_neighbors = 6;       ///< points a plane fit needs at least
   double max_plane_thickness = 0.05;  ///< smallest / middle eigenvalue ratio of a plane
   double max_plane_rms = 0.06;        ///< [m] spread across a plane (3 cm range noise)
   /// Least spread of a plane's points in its second direction, as a share

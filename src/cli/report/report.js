@@ -492,7 +492,9 @@
         colours.add((pixels[i] << 16) | (pixels[i + 1] << 8) | pixels[i + 2]);
       canvases.push({ id: c.id, colours: colours.size });
     });
-    document.body.setAttribute('data-selftest', JSON.stringify({ webgl: view.ok, errors, canvases }));
+    document.body.setAttribute(
+        'data-selftest',
+        JSON.stringify({webgl: view.ok, errors, canvases, draw_ms: Math.round(performance.now())}));
   }
 
   [drawSummary, buildView, drawAltitudePlots, drawTopViews, drawTimelines, drawEvaluation].forEach((step) => {
