@@ -89,7 +89,7 @@ const Run& run() {
 }
 
 nlohmann::json self_test(const fs::path& page) {
-  const auto dom = munes::test::chromium_dump_dom(page.string());
+  const auto dom = munes::test::chromium_dump_dom(page.string(), "#selftest");
   EXPECT_EQ(dom.code, 0) << dom.out.substr(0, 500);
   const std::string key = "data-selftest=\"";
   const std::size_t at = dom.out.find(key);

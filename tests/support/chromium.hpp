@@ -14,9 +14,9 @@ inline std::string chromium_command(const std::string& flags, const std::string&
          flags + " file://" + page;
 }
 
-/// The page's DOM after its scripts ran.
-inline CliRun chromium_dump_dom(const std::string& page) {
-  return run_shell(chromium_command("--dump-dom", page) + " 2>/dev/null");
+/// The page's DOM after its scripts ran; `fragment` ("#selftest") is appended to its URL.
+inline CliRun chromium_dump_dom(const std::string& page, const std::string& fragment = "") {
+  return run_shell(chromium_command("--dump-dom", page + fragment) + " 2>/dev/null");
 }
 
 /// A screenshot of the page's top `height` pixels.

@@ -3,6 +3,7 @@
 // evaluation tables, all from the JSON that `munes report` embedded.
 (function () {
   'use strict';
+  const scriptStartMs = performance.now();  // after the page and three.js were parsed
   const errors = [];
   window.addEventListener('error', (e) => errors.push(String(e.message)));
   const consoleError = console.error;
@@ -473,8 +474,10 @@
   }
 
   // ------------------------------------------------------------ self-test
-  // What a headless browser test reads: script errors and, per canvas, how
-  // many colours it holds (one colour: nothing was drawn).
+  // What a headless browser test reads when it opens the page as
+  // report.html#selftest: script errors and, per canvas, how many colours
+  // it holds (one colour: nothing was drawn). Reading the pixels back takes
+  // seconds with a software renderer, so a plain visit skips it.
   function selfTest() {
     const canvases = [];
     document.querySelectorAll('canvas').forEach((c) => {
@@ -494,13 +497,19 @@
     });
     document.body.setAttribute(
         'data-selftest',
-        JSON.stringify({webgl: view.ok, errors, canvases, draw_ms: Math.round(performance.now())}));
+        JSON.stringify({webgl: view.ok, errors, canvases, draw_ms: Math.round(drawnMs),
+                        self_test_ms: Math.round(performance.now() - drawnMs),
+                        script_start_ms: Math.round(scriptStartMs), step_ms: stepMs}));
   }
 
+  const stepMs = {};
   [drawSummary, buildView, drawAltitudePlots, drawTopViews, drawTimelines, drawEvaluation].forEach((step) => {
+    const t0 = performance.now();
     try { step(); } catch (e) { errors.push(step.name + ': ' + e.message); consoleError.call(console, e); }
+    stepMs[step.name] = Math.round(performance.now() - t0);
   });
-  try { selfTest(); } catch (e) {
+  const drawnMs = performance.now();  // since the page began to load
+  if (window.location.hash === '#selftest') try { selfTest(); } catch (e) {
     errors.push('selfTest: ' + e.message);
     document.body.setAttribute('data-selftest', JSON.stringify({ webgl: view.ok, errors, canvases: [] }));
   }
