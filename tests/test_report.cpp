@@ -89,8 +89,12 @@ const Run& run() {
 }
 
 nlohmann::json self_test(const fs::path& page) {
-  const auto dom = munes::test::chromium_dump_dom(page.string(), "#selftest");
+  const fs::path log = work_dir() / "chromium.log";
+  const auto dom = munes::test::chromium_dump_dom(page.string(), "#selftest", log.string());
   EXPECT_EQ(dom.code, 0) << dom.out.substr(0, 500);
+  std::istringstream lines(read_file(log));
+  for (std::string line; std::getline(lines, line);)
+    EXPECT_EQ(line.find("CONSOLE"), std::string::npos) << "the page logged: " << line;
   const std::string key = "data-selftest=\"";
   const std::size_t at = dom.out.find(key);
   if (at == std::string::npos) {

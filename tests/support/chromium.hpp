@@ -14,9 +14,13 @@ inline std::string chromium_command(const std::string& flags, const std::string&
          flags + " file://" + page;
 }
 
-/// The page's DOM after its scripts ran; `fragment` ("#selftest") is appended to its URL.
-inline CliRun chromium_dump_dom(const std::string& page, const std::string& fragment = "") {
-  return run_shell(chromium_command("--dump-dom", page + fragment) + " 2>/dev/null");
+/// The page's DOM after its scripts ran; `fragment` ("#selftest") is appended
+/// to its URL. Chromium's log goes to `log`: every console message of the
+/// page is a line with "CONSOLE" there (uncaught exceptions too).
+inline CliRun chromium_dump_dom(const std::string& page, const std::string& fragment,
+                                const std::string& log) {
+  return run_shell(chromium_command("--dump-dom --enable-logging=stderr --v=0", page + fragment) +
+                   " 2>" + log);
 }
 
 /// A screenshot of the page's top `height` pixels.
