@@ -61,7 +61,10 @@ set_target_properties(munes_rosbag PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUI
 target_include_directories(munes_rosbag PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
-target_link_libraries(munes_rosbag PUBLIC Eigen3::Eigen PRIVATE munes_ros_deps)
+# The adapter hands messages to the ROS-free decoders in munes (point_cloud2.hpp);
+# LINK_ONLY keeps munes' C++20 requirement off this C++17 target.
+target_link_libraries(munes_rosbag PUBLIC Eigen3::Eigen PRIVATE munes_ros_deps
+                      $<LINK_ONLY:munes>)
 
 # ---------------------------------------------------------------- CLI
 file(GLOB MUNES_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)

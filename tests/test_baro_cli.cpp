@@ -134,7 +134,7 @@ TEST_F(BaroCli, BadInputsAreOneLineErrorsWithExitCode2) {
                      " --pressure-unit psi",
                  "psi");
   one_line_error("baro --csv " + write("empty.csv", "") + " --time-column t", "empty");
-  one_line_error("baro --csv " + (dir_ / "absent.csv").string(), "cannot open");
+  one_line_error("baro --csv " + (dir_ / "absent.csv").string(), "does not exist");
   one_line_error(
       base + " --pressure-column baro_pressure --floors " + write("bad.json", "[{\"index\": 1}]"),
       "altitude_m");

@@ -73,3 +73,22 @@ TEST(SampleValidation, TooFewUsableSamplesIsAnInputError) {
     EXPECT_NE(std::string(e.what()).find("4 not finite"), std::string::npos) << e.what();
   }
 }
+
+TEST(SampleValidation, OneCorruptStampCostsOneSampleNotTheRestOfTheRun) {
+  std::vector<PressureSample> s = steady(500, 101000.0, 50.0);
+  s[100].stamp = 4294967295.0;  // a stamp's seconds field all ones
+  SampleReport r;
+  const std::vector<PressureSample> kept = validate_pressure(s, {}, r);
+  EXPECT_EQ(r.time_outliers, 1u);
+  EXPECT_EQ(r.time_not_increasing, 0u);
+  EXPECT_EQ(kept.size(), 499u);
+  EXPECT_NE(r.summary().find("1 with a stamp ahead"), std::string::npos) << r.summary();
+}
+
+TEST(SampleValidation, AClockThatJumpsAheadForGoodKeepsItsSamples) {
+  std::vector<PressureSample> s = steady(200, 101000.0, 50.0);
+  for (std::size_t i = 120; i < s.size(); ++i) s[i].stamp += 3600.0;  // the clock set forward
+  SampleReport r;
+  EXPECT_EQ(validate_pressure(s, {}, r).size(), 200u);
+  EXPECT_EQ(r.rejected(), 0u);
+}

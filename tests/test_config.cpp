@@ -13,6 +13,7 @@
 #include "munes/config/parameters.hpp"
 #include "munes/core/error.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -22,9 +23,7 @@ using munes::config::to_yaml;
 using munes::test::run_cli;
 
 fs::path file(const std::string& name, const std::string& text) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("munes_test_config_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path& dir = munes::test::scratch_dir("test_config");
   std::ofstream(dir / name) << text;
   return dir / name;
 }

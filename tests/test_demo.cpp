@@ -10,27 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_cli.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path work_dir() {
-  static const fs::path d = [] {
-    const fs::path p =
-        fs::temp_directory_path() / ("munes_test_demo_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
-  return d;
-}
-
-// The recording is large (a 1.4 GB bag): nothing of it outlives the test.
-struct RemoveWorkDir : ::testing::Environment {
-  void TearDown() override { fs::remove_all(work_dir()); }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new RemoveWorkDir);
+const fs::path& work_dir() { return munes::test::scratch_dir("test_demo"); }
 
 TEST(Demo, RunsTheWholeSystemAndLeavesEveryOutput) {
   const fs::path out = work_dir() / "demo";

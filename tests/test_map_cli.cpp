@@ -22,22 +22,14 @@
 #include "munes/mapping/mapper.hpp"
 #include "munes/sim/simulate.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
 using namespace munes;
 namespace fs = std::filesystem;
 
-fs::path work_dir() {
-  static const fs::path d = [] {
-    const fs::path p =
-        fs::temp_directory_path() / ("munes_test_map_cli_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
-  return d;
-}
+const fs::path& work_dir() { return munes::test::scratch_dir("test_map_cli"); }
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);

@@ -16,6 +16,7 @@
 #include "munes/voxel/building_raster.hpp"
 #include "munes/voxel/map_voxelizer.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -54,8 +55,7 @@ const voxel::NavigationMap& tour_navigation() {
 
 std::string tour_folder() {
   static const std::string dir = [] {
-    const fs::path d = fs::temp_directory_path() /
-                       ("munes_test_map_voxelizer_" + std::to_string(::getpid())) / "map";
+    const fs::path d = munes::test::scratch_dir("test_map_voxelizer") / "map";
     io::write_map_folder(d.string(), tour_map());
     return d.string();
   }();
@@ -182,8 +182,7 @@ TEST(MapVoxelizer, PlanOnTheMapFolderMatchesTheBuildingSpec) {
 }
 
 TEST(MapVoxelizer, MissingOrMalformedFolderIsOneLineNamingTheFile) {
-  const fs::path bad = fs::temp_directory_path() /
-                       ("munes_test_map_voxelizer_" + std::to_string(::getpid())) / "bad";
+  const fs::path bad = munes::test::scratch_dir("test_map_voxelizer") / "bad";
   fs::remove_all(bad);
   fs::create_directories(bad);
   for (const char* f : {"map.pcd", "ground.pcd", "trajectory.tum", "elevators.json", "floors.json"})

@@ -15,22 +15,14 @@
 #include "support/chromium.hpp"
 #include "support/png.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using munes::test::run_cli;
 
-fs::path work_dir() {
-  static const fs::path d = [] {
-    const fs::path p =
-        fs::temp_directory_path() / ("munes_test_report_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
-  return d;
-}
+const fs::path& work_dir() { return munes::test::scratch_dir("test_report"); }
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -8,6 +8,7 @@
 #include "munes/sim/simulate.hpp"
 #include "munes/transit/enclosure.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch_dir.hpp"
 
 using namespace munes;
 
@@ -77,9 +78,7 @@ TEST(Enclosure, SimulatedRideIsFoundAndCoversTheCarMotion) {
 }
 
 TEST(Enclosure, BaroCommandUsesTheScansOfABag) {
-  const std::string out =
-      (std::filesystem::temp_directory_path() / ("munes_baro_lidar_" + std::to_string(::getpid())))
-          .string();
+  const std::string out = (munes::test::scratch_dir("baro_lidar") / "run").string();
   std::filesystem::remove_all(out);
   auto r = munes::test::run_cli(
       "simulate --scenario tour --building building1 --seed 3 "

@@ -38,7 +38,8 @@ nlohmann::json sample_report_json(const SampleReport& s) {
           {"non_positive", s.non_positive},
           {"out_of_range", s.out_of_range},
           {"spikes", s.spikes},
-          {"time_not_increasing", s.time_not_increasing}};
+          {"time_not_increasing", s.time_not_increasing},
+          {"time_outliers", s.time_outliers}};
 }
 
 nlohmann::json result_json(const BaroResult& r) {

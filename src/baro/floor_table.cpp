@@ -8,6 +8,7 @@
 
 #include "munes/baro/baro_json.hpp"
 #include "munes/core/error.hpp"
+#include "munes/io/input_file.hpp"
 
 namespace munes::baro {
 
@@ -110,8 +111,7 @@ void FloorTable::record_visit(int index, double altitude_m) {
 }
 
 FloorTable read_floor_table(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open floor table " + path);
+  std::ifstream in = io::open_input(path, "floor table '" + path + "'");
   nlohmann::json j;
   try {
     in >> j;

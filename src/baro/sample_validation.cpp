@@ -16,6 +16,7 @@ std::string SampleReport::summary() const {
   add(out_of_range, "out of range");
   add(spikes, "spikes");
   add(time_not_increasing, "with non-increasing time");
+  add(time_outliers, "with a stamp ahead of the samples after it");
   return s;
 }
 
@@ -41,11 +42,12 @@ class PlausibleSamples {
         ++report_.not_finite;
       } else if (s.pressure_pa <= 0.0) {
         ++report_.non_positive;
-      } else if (s.pressure_pa < params_.min_pressure_pa ||
-                 s.pressure_pa > params_.max_pressure_pa) {
+      } else if (!in_range(s)) {
         ++report_.out_of_range;
       } else if (last_ && s.stamp <= last_->stamp) {
         ++report_.time_not_increasing;
+      } else if (ahead_of_next(s)) {
+        ++report_.time_outliers;
       } else {
         last_ = &s;
         return &s;
@@ -55,6 +57,21 @@ class PlausibleSamples {
   }
 
  private:
+  bool in_range(const PressureSample& s) const {
+    return s.pressure_pa >= params_.min_pressure_pa && s.pressure_pa <= params_.max_pressure_pa;
+  }
+  // A stamp is corrupt, not the clock jumping, when the next plausible
+  // sample falls between the last accepted one and it: the stream goes on
+  // from where it was.
+  bool ahead_of_next(const PressureSample& s) const {
+    for (std::size_t j = i_; j < samples_.size(); ++j) {
+      const PressureSample& n = samples_[j];
+      if (!std::isfinite(n.pressure_pa) || !std::isfinite(n.stamp) || !in_range(n)) continue;
+      return n.stamp < s.stamp && (!last_ || n.stamp > last_->stamp);
+    }
+    return false;
+  }
+
   const std::vector<PressureSample>& samples_;
   const SampleValidationParams& params_;
   SampleReport& report_;

@@ -70,6 +70,7 @@ void print_text(const baro::BaroResult& r, baro::FloorMethod method) {
 
 int run_baro(const BaroCommandOptions& o) {
   if (o.window < 1) throw InputError("--window must be at least 1");
+  if (!o.out.empty()) io::check_output_file(o.out, {o.bag, o.csv, o.floors}, "--out");
   baro::BaroOptions options = o.params.mapping.baro;
   options.method = baro::parse_floor_method(o.method);
   options.altimeter.window_samples = static_cast<std::size_t>(o.window);

@@ -13,6 +13,7 @@
 #include "map_recording.hpp"
 #include "mount.hpp"
 #include "munes/core/error.hpp"
+#include "munes/io/atomic_file.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/map_folder.hpp"
 #include "munes/io/result_bag.hpp"
@@ -38,6 +39,7 @@ void check_output_folder(const MapOptions& o) {
   if (!o.out_bag.empty()) {
     if (fs::equivalent(o.out_bag, o.bag, ec))
       throw InputError("--out-bag must not be the input bag");
+    io::check_output_file(o.out_bag, {}, "--out-bag");
     if (fs::exists(o.out_bag, ec) && !o.force)
       throw InputError("--out-bag '" + o.out_bag + "' exists (--force overwrites)");
   }

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "munes/core/error.hpp"
+#include "munes/io/atomic_file.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/tum.hpp"
 #include "munes/odometry/lidar_odometry.hpp"
@@ -17,6 +18,7 @@ namespace munes::cli {
 int run_odometry(const OdometryOptions& o) {
   if (!(o.keyframe_distance > 0)) throw InputError("--keyframe-distance must be positive");
   if (!(o.keyframe_angle_deg > 0)) throw InputError("--keyframe-angle must be positive");
+  io::check_output_file(o.out, {o.bag}, "--out");
   const io::BagInfo info = io::read_bag_info(o.bag);
   std::uint64_t expected = 0;
   for (const io::BagTopicInfo& t : info.topics)

@@ -14,6 +14,7 @@
 #include "munes/core/error.hpp"
 #include "munes/eval/map_folder_evaluation.hpp"
 #include "munes/io/atomic_file.hpp"
+#include "munes/io/input_file.hpp"
 #include "munes/io/map_folder.hpp"
 #include "munes_report_assets.hpp"
 
@@ -29,8 +30,7 @@ std::string joined(const char* const* pieces) {
 }
 
 std::string read_text(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read " + what + " '" + path + "'");
+  std::ifstream in = io::open_input(path, what + " '" + path + "'");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -247,6 +247,10 @@ void write_report(const ReportOptions& o) {
 
 int run_report(const ReportOptions& o) {
   std::error_code ec;
+  std::vector<std::string> inputs = o.plans;
+  for (const char* f : {"/map.pcd", "/ground.pcd", "/trajectory.tum", "/summary.json"})
+    inputs.push_back(o.map_dir + f);
+  io::check_output_file(o.out, inputs, "--out");
   if (fs::exists(o.out, ec) && !o.force)
     throw InputError("--out '" + o.out + "' exists (--force overwrites)");
   write_report(o);

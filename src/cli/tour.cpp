@@ -3,6 +3,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+
 #include "munes/core/error.hpp"
 #include "navigation_input.hpp"
 
@@ -10,20 +12,22 @@ namespace munes::cli {
 namespace {
 
 std::vector<planning::Location> read_stops(const std::string& path) {
-  YAML::Node root;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError("stops file '" + path + "' is not a readable file");
   try {
-    root = YAML::LoadFile(path);
+    const YAML::Node root = YAML::LoadFile(path);
+    if (!root.IsMap() || !root["stops"] || !root["stops"].IsSequence() || root["stops"].size() == 0)
+      throw InputError(path + ": expected stops: [\"F:x,y\", ...] with at least a start");
+    std::vector<planning::Location> stops;
+    for (const auto& item : root["stops"]) {
+      if (!item.IsScalar()) throw InputError(path + ": each stop must be a string \"F:x,y\"");
+      stops.push_back(planning::parse_location(item.as<std::string>()));
+    }
+    return stops;
   } catch (const YAML::Exception& e) {
     throw InputError("cannot read stops file " + path + ": " + e.msg);
   }
-  if (!root["stops"] || !root["stops"].IsSequence() || root["stops"].size() == 0)
-    throw InputError(path + ": expected stops: [\"F:x,y\", ...] with at least a start");
-  std::vector<planning::Location> stops;
-  for (const auto& item : root["stops"]) {
-    if (!item.IsScalar()) throw InputError(path + ": each stop must be a string \"F:x,y\"");
-    stops.push_back(planning::parse_location(item.as<std::string>()));
-  }
-  return stops;
 }
 
 }  // namespace

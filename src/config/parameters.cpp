@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "munes/core/error.hpp"
+#include "munes/io/input_file.hpp"
 
 namespace munes::config {
 namespace {
@@ -165,8 +166,7 @@ Parameters from_yaml(const std::string& yaml, const std::string& source) {
 }
 
 Parameters load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read config file '" + path + "'");
+  std::ifstream in = io::open_input(path, "config file '" + path + "'");
   std::ostringstream text;
   text << in.rdbuf();
   return from_yaml(text.str(), path);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "munes/core/error.hpp"
+#include "munes/io/input_file.hpp"
 #include "munes/io/tum.hpp"
 #include "munes/sim/building.hpp"
 
@@ -16,8 +17,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 json read_segments(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("truth folder: cannot read '" + path + "'");
+  std::ifstream in = io::open_input(path, "truth folder: '" + path + "'");
   try {
     json j = json::parse(in);
     if (!j.contains("segments") || !j["segments"].is_array())

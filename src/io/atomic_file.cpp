@@ -10,8 +10,20 @@
 namespace munes::io {
 namespace fs = std::filesystem;
 
+void check_output_file(const std::string& path, const std::vector<std::string>& inputs,
+                       const std::string& what) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw InputError(what + " '" + path + "' exists and is not a regular file");
+  for (const std::string& input : inputs)
+    if (!input.empty() && fs::equivalent(path, input, ec))
+      throw InputError(what + " '" + path + "' is an input: it would be overwritten");
+}
+
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& fill) {
+  check_output_file(path);
   const std::string part = path + ".part";
   std::error_code ec;
   {

@@ -10,6 +10,7 @@
 
 #include "munes/core/error.hpp"
 #include "munes/io/atomic_file.hpp"
+#include "munes/io/input_file.hpp"
 #include "munes/io/output_folder.hpp"
 #include "munes/io/pcd.hpp"
 #include "munes/io/tum.hpp"
@@ -63,8 +64,7 @@ void write_json(const std::string& path, const json& j) {
 }
 
 json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("map folder: cannot read '" + path + "'");
+  std::ifstream in = open_input(path, "map folder: '" + path + "'");
   try {
     return json::parse(in);
   } catch (const json::exception& e) {
@@ -114,7 +114,7 @@ void write_altitude(const std::string& path, const std::vector<MapAltitude>& ser
 }
 
 std::vector<MapAltitude> read_altitude(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in = open_input(path, "map folder: '" + path + "'");
   std::string line;
   if (!std::getline(in, line) || line.rfind(kAltitudeHeader, 0) != 0)
     throw InputError("map folder: '" + path + "' does not start with the header " +

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "input_file.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/atomic_file.hpp"
+#include "munes/io/input_file.hpp"
 #include "munes/io/lzf.hpp"
 #include "pcd_field_type.hpp"
 
@@ -265,7 +265,7 @@ void write_ascii_value(std::ostream& out, const PcdField& f, const std::uint8_t*
 
 PcdCloud read_pcd(const std::string& path) {
   const std::string what = "PCD '" + path + "'";
-  std::ifstream in = detail::open_input(path, what);
+  std::ifstream in = open_input(path, what);
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string bytes = buffer.str();

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "munes/core/error.hpp"
+#include "munes/io/input_file.hpp"
 
 namespace munes::io {
 namespace {
@@ -97,8 +98,7 @@ double parse_time_seconds(const std::string& text) {
 }
 
 PressureCsv read_pressure_csv(const std::string& path, const PressureCsvOptions& options) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open " + path);
+  std::ifstream in = open_input(path, "pressure CSV '" + path + "'");
   std::string line;
   if (!std::getline(in, line) || trim(line).empty()) throw InputError(path + " is empty");
   const std::vector<std::string> header = split_csv(line);

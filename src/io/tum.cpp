@@ -5,9 +5,9 @@
 #include <cmath>
 #include <fstream>
 
-#include "input_file.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/atomic_file.hpp"
+#include "munes/io/input_file.hpp"
 
 namespace munes::io {
 
@@ -46,7 +46,7 @@ std::array<double, 8> parse_pose_line(const std::string& line, const std::string
 
 Trajectory read_tum(const std::string& path) {
   const std::string what = "trajectory '" + path + "'";
-  std::ifstream in = detail::open_input(path, what);
+  std::ifstream in = open_input(path, what);
   std::vector<StampedPose> poses;
   std::string line;
   for (std::size_t line_no = 1; std::getline(in, line); ++line_no) {

@@ -237,6 +237,8 @@ MapResult Mapper::finish(bool use_pressure,
     options.scan_cues = cues_.cues();
     options.scan_cue_config = config_.scan_cues;
     baro::BaroResult baro = baro::process_pressure(pressure_, options);
+    if (baro.samples.rejected() > 0)
+      sum.warnings.push_back("pressure samples: " + baro.samples.summary());
     out.track = std::move(baro.track);
     altitudes = std::move(baro.altitudes);
     remeasure_transitions(out.track, scans_, altitudes, config_.baro.tracker, config_.levels);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "munes/core/error.hpp"
+#include "munes/io/input_file.hpp"
 #include "munes/sim/scenario.hpp"
 
 namespace munes::sim {
@@ -65,8 +66,7 @@ RouteSpec parse_route_yaml(const std::string& text, const std::string& source) {
 }
 
 RouteSpec load_route(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("route '" + path + "' does not exist or cannot be read");
+  std::ifstream in = io::open_input(path, "route '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_route_yaml(ss.str(), "'" + path + "'");

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "munes/core/error.hpp"
+#include "munes/io/input_file.hpp"
 
 namespace munes::voxel {
 namespace {
@@ -86,8 +87,7 @@ NavigationMap parse_voxel_csv(std::istream& in, VoxelSize size, const std::strin
 }
 
 NavigationMap read_voxel_csv(const std::string& path, VoxelSize size) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open voxel file " + path);
+  std::ifstream in = io::open_input(path, "voxel file '" + path + "'");
   return parse_voxel_csv(in, size, path);
 }
 

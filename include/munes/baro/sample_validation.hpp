@@ -29,8 +29,12 @@ struct SampleReport {
   std::uint64_t out_of_range = 0;  ///< outside [min_pressure_pa, max_pressure_pa]
   std::uint64_t spikes = 0;
   std::uint64_t time_not_increasing = 0;  ///< stamp not after the previous accepted one
+  /// Stamp ahead of the samples after it (a corrupt stamp): that sample
+  /// alone is dropped, not every later one.
+  std::uint64_t time_outliers = 0;
   std::uint64_t rejected() const {
-    return missing + not_finite + non_positive + out_of_range + spikes + time_not_increasing;
+    return missing + not_finite + non_positive + out_of_range + spikes + time_not_increasing +
+           time_outliers;
   }
   /// One line such as "93 read, 92 accepted, 1 spike".
   std::string summary() const;

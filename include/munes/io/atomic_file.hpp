@@ -3,6 +3,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace munes::io {
 
@@ -13,5 +14,12 @@ namespace munes::io {
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& fill);
 /// The same for content already in memory.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+/// Refuses to write `path` when it names something other than a regular
+/// file (a device such as /dev/full, a FIFO, a folder: renaming over it
+/// would replace it) or the same file as one of `inputs`. InputError names
+/// `what` (the option) and the path.
+void check_output_file(const std::string& path, const std::vector<std::string>& inputs = {},
+                       const std::string& what = "output");
 
 }  // namespace munes::io

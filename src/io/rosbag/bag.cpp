@@ -19,6 +19,9 @@
 #include <optional>
 
 #include "munes/core/error.hpp"
+#include "munes/io/atomic_file.hpp"
+#include "munes/io/input_file.hpp"
+#include "munes/io/point_cloud2.hpp"
 
 namespace munes::io {
 namespace fs = std::filesystem;
@@ -44,87 +47,7 @@ std::string bag_error(const std::string& path, const std::exception& e) {
   return "cannot read bag '" + path + "': " + what;
 }
 
-void check_readable(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError("bag '" + path + "' does not exist");
-  if (fs::is_directory(path, ec)) throw InputError("bag '" + path + "' is a directory");
-}
-
-/// Reads one numeric field of a PointCloud2 point as double.
-struct FieldReader {
-  std::uint32_t offset = 0;
-  std::uint8_t datatype = 0;
-  bool valid = false;
-
-  double read(const std::uint8_t* p) const {
-    using F = sensor_msgs::PointField;
-    p += offset;
-    switch (datatype) {
-      case F::INT8:
-        return load<std::int8_t>(p);
-      case F::UINT8:
-        return load<std::uint8_t>(p);
-      case F::INT16:
-        return load<std::int16_t>(p);
-      case F::UINT16:
-        return load<std::uint16_t>(p);
-      case F::INT32:
-        return load<std::int32_t>(p);
-      case F::UINT32:
-        return load<std::uint32_t>(p);
-      case F::FLOAT32:
-        return load<float>(p);
-      case F::FLOAT64:
-        return load<double>(p);
-      default:
-        return std::nan("");
-    }
-  }
-  /// Unaligned read of one value of type T.
-  template <class T>
-  static double load(const std::uint8_t* p) {
-    T v;
-    std::memcpy(&v, p, sizeof v);
-    return static_cast<double>(v);
-  }
-  bool is_integer() const {
-    using F = sensor_msgs::PointField;
-    return datatype != F::FLOAT32 && datatype != F::FLOAT64;
-  }
-};
-
-std::uint32_t field_size(std::uint8_t datatype) {
-  using F = sensor_msgs::PointField;
-  switch (datatype) {
-    case F::INT8:
-    case F::UINT8:
-      return 1;
-    case F::INT16:
-    case F::UINT16:
-      return 2;
-    case F::INT32:
-    case F::UINT32:
-    case F::FLOAT32:
-      return 4;
-    case F::FLOAT64:
-      return 8;
-    default:
-      return 0;
-  }
-}
-
-std::optional<FieldReader> find_field(const sensor_msgs::PointCloud2& msg,
-                                      std::initializer_list<const char*> names) {
-  for (const char* name : names) {
-    for (const auto& f : msg.fields) {
-      if (f.name == name && field_size(f.datatype) > 0 &&
-          f.offset + field_size(f.datatype) <= msg.point_step) {
-        return FieldReader{f.offset, f.datatype, true};
-      }
-    }
-  }
-  return std::nullopt;
-}
+void check_readable(const std::string& path) { check_input_file(path, "bag '" + path + "'"); }
 
 }  // namespace
 
@@ -179,6 +102,7 @@ struct BagWriter::Impl {
 BagWriter::BagWriter(const std::string& path) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
   impl_->part = path + ".part";
+  check_output_file(path, {}, "bag");
   try {
     impl_->bag.open(impl_->part, rosbag::bagmode::Write);
   } catch (const std::exception& e) {
@@ -391,63 +315,21 @@ void BagWriter::close() {
 
 namespace {
 
-/// Converts a PointCloud2 to a Scan; returns false (with a reason) when it
-/// cannot be read at all.
-bool to_scan(const sensor_msgs::PointCloud2& msg, Scan& scan, std::string& reason,
-             bool& missing_ring, bool& missing_time) {
-  scan.stamp = msg.header.stamp.toSec();
-  scan.frame_id = msg.header.frame_id;
-  scan.points.clear();
-  if (msg.is_bigendian) {
-    reason = "big-endian point clouds are not supported";
-    return false;
-  }
-  const std::uint64_t n = static_cast<std::uint64_t>(msg.width) * msg.height;
-  if (msg.point_step == 0 || msg.data.size() < n * msg.point_step ||
-      (msg.height > 0 && msg.row_step < static_cast<std::uint64_t>(msg.width) * msg.point_step)) {
-    reason = "point cloud data is shorter than width x height x point_step";
-    return false;
-  }
-  auto fx = find_field(msg, {"x"});
-  auto fy = find_field(msg, {"y"});
-  auto fz = find_field(msg, {"z"});
-  if (!fx || !fy || !fz) {
-    reason = "point cloud has no x, y, z fields";
-    return false;
-  }
-  auto fi = find_field(msg, {"intensity", "reflectivity"});
-  auto fr = find_field(msg, {"ring", "channel"});
-  auto ft = find_field(msg, {"time", "t", "timestamp", "time_stamp"});
-  missing_ring = !fr;
-  missing_time = !ft;
-  scan.has_ring = fr.has_value();
-  scan.has_time = ft.has_value();
-  scan.points.reserve(n);
-  for (std::uint32_t row = 0; row < msg.height; ++row) {
-    const std::uint8_t* base = msg.data.data() + static_cast<std::size_t>(row) * msg.row_step;
-    for (std::uint32_t col = 0; col < msg.width; ++col) {
-      const std::uint8_t* p = base + static_cast<std::size_t>(col) * msg.point_step;
-      PointXYZIRT q;
-      q.x = static_cast<float>(fx->read(p));
-      q.y = static_cast<float>(fy->read(p));
-      q.z = static_cast<float>(fz->read(p));
-      if (fi) q.intensity = static_cast<float>(fi->read(p));
-      if (fr) {
-        const double r = fr->read(p);
-        q.ring = (r >= 0 && r < 65536) ? static_cast<std::uint16_t>(r) : 0;
-      }
-      if (ft) {
-        double t = ft->read(p);
-        if (ft->is_integer())
-          t *= 1e-9;  // Ouster/Nebula: nanoseconds
-        else if (t > 1e5)
-          t -= scan.stamp;  // absolute stamps (Hesai)
-        q.time = static_cast<float>(t);
-      }
-      scan.points.push_back(q);
-    }
-  }
-  return true;
+// A view of the message for the ROS-free decoder (point_cloud2.hpp).
+PointCloud2View view_of(const sensor_msgs::PointCloud2& msg) {
+  PointCloud2View v;
+  v.stamp = msg.header.stamp.toSec();
+  v.frame_id = msg.header.frame_id;
+  v.height = msg.height;
+  v.width = msg.width;
+  v.point_step = msg.point_step;
+  v.row_step = msg.row_step;
+  v.is_bigendian = msg.is_bigendian;
+  for (const sensor_msgs::PointField& f : msg.fields)
+    v.fields.push_back({f.name, f.offset, f.datatype, f.count});
+  v.data = msg.data.data();
+  v.size = msg.data.size();
+  return v;
 }
 
 // The message as M, or null when it is not one or does not deserialise.
@@ -487,12 +369,12 @@ BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
           ++report.skipped_messages;
           continue;
         }
-        std::string reason;
-        bool no_ring = false, no_time = false;
-        if (!to_scan(*cloud, scan, reason, no_ring, no_time)) {
+        const PointCloud2Decode decoded = decode_point_cloud2(view_of(*cloud), scan);
+        const bool no_ring = decoded.missing_ring, no_time = decoded.missing_time;
+        if (!decoded.ok) {
           ++report.skipped_messages;
           report.warnings.push_back("skipped a scan at " + std::to_string(m.getTime().toSec()) +
-                                    ": " + reason);
+                                    ": " + decoded.reason);
           continue;
         }
         if (no_ring && !warned_ring) {

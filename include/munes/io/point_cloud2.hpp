@@ -1,0 +1,43 @@
+#pragma once
+// sensor_msgs/PointCloud2 decoding without ROS types: the bag adapter hands
+// over a view of the message, so the decoding (every length checked against
+// the message's real size) is plain C++20 and can be tested and fuzzed alone.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "munes/core/types.hpp"
+
+namespace munes::io {
+
+struct PointFieldView {
+  std::string name;
+  std::uint32_t offset = 0;
+  std::uint8_t datatype = 0;  ///< sensor_msgs/PointField: 1 INT8 ... 7 FLOAT32, 8 FLOAT64
+  std::uint32_t count = 1;
+};
+
+struct PointCloud2View {
+  double stamp = 0;  ///< header stamp [s]
+  std::string frame_id;
+  std::uint32_t height = 0, width = 0, point_step = 0, row_step = 0;
+  bool is_bigendian = false;
+  std::vector<PointFieldView> fields;
+  const std::uint8_t* data = nullptr;
+  std::size_t size = 0;  ///< bytes at data
+};
+
+struct PointCloud2Decode {
+  bool ok = false;
+  std::string reason;  ///< why not, when !ok
+  bool missing_ring = false, missing_time = false;
+};
+
+/// Fills `scan` from the view. x y z must be there; intensity (or
+/// reflectivity), ring (or channel) and time (t, timestamp, time_stamp) are
+/// taken when present, of any numeric type: integer times are nanoseconds,
+/// float times above 1e5 absolute seconds. A cloud whose fields or rows do
+/// not fit in its data is refused with a reason, never read past its end.
+PointCloud2Decode decode_point_cloud2(const PointCloud2View& msg, Scan& scan);
+
+}  // namespace munes::io

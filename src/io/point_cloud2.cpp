@@ -1,0 +1,147 @@
+#include "munes/io/point_cloud2.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <optional>
+
+namespace munes::io {
+namespace {
+
+// sensor_msgs/PointField datatypes.
+enum : std::uint8_t { kInt8 = 1, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, kFloat64 };
+
+std::uint32_t field_size(std::uint8_t datatype) {
+  switch (datatype) {
+    case kInt8:
+    case kUint8:
+      return 1;
+    case kInt16:
+    case kUint16:
+      return 2;
+    case kInt32:
+    case kUint32:
+    case kFloat32:
+      return 4;
+    case kFloat64:
+      return 8;
+    default:
+      return 0;
+  }
+}
+
+template <class T>
+double load(const std::uint8_t* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);  // unaligned
+  return static_cast<double>(v);
+}
+
+/// One numeric field of a point, read as double.
+struct FieldReader {
+  std::uint32_t offset = 0;
+  std::uint8_t datatype = 0;
+
+  double read(const std::uint8_t* point) const {
+    const std::uint8_t* p = point + offset;
+    switch (datatype) {
+      case kInt8:
+        return load<std::int8_t>(p);
+      case kUint8:
+        return load<std::uint8_t>(p);
+      case kInt16:
+        return load<std::int16_t>(p);
+      case kUint16:
+        return load<std::uint16_t>(p);
+      case kInt32:
+        return load<std::int32_t>(p);
+      case kUint32:
+        return load<std::uint32_t>(p);
+      case kFloat32:
+        return load<float>(p);
+      default:
+        return load<double>(p);
+    }
+  }
+  bool is_integer() const { return datatype != kFloat32 && datatype != kFloat64; }
+};
+
+// The first of `names` whose value lies inside a point (64-bit sums: an
+// offset near 2^32 must not wrap round into range).
+std::optional<FieldReader> find_field(const PointCloud2View& msg,
+                                      std::initializer_list<const char*> names) {
+  for (const char* name : names)
+    for (const PointFieldView& f : msg.fields)
+      if (f.name == name && field_size(f.datatype) > 0 &&
+          std::uint64_t{f.offset} + field_size(f.datatype) <= msg.point_step)
+        return FieldReader{f.offset, f.datatype};
+  return std::nullopt;
+}
+
+// The bytes the rows span: (height - 1) row steps and one row of points;
+// false when that does not fit in the data or the rows overlap.
+bool rows_fit(const PointCloud2View& msg) {
+  if (msg.height == 0 || msg.width == 0) return true;
+  const unsigned __int128 row = static_cast<unsigned __int128>(msg.width) * msg.point_step;
+  if (msg.height > 1 && msg.row_step < row) return false;
+  const unsigned __int128 span =
+      static_cast<unsigned __int128>(msg.height - 1) * msg.row_step + row;
+  return span <= msg.size;
+}
+
+}  // namespace
+
+PointCloud2Decode decode_point_cloud2(const PointCloud2View& msg, Scan& scan) {
+  PointCloud2Decode out;
+  scan.stamp = msg.stamp;
+  scan.frame_id = msg.frame_id;
+  scan.points.clear();
+  if (msg.is_bigendian) {
+    out.reason = "big-endian point clouds are not supported";
+    return out;
+  }
+  if (msg.point_step == 0 || !rows_fit(msg)) {
+    out.reason = "point cloud data is shorter than its rows (height, width, point_step, row_step)";
+    return out;
+  }
+  const auto fx = find_field(msg, {"x"}), fy = find_field(msg, {"y"}), fz = find_field(msg, {"z"});
+  if (!fx || !fy || !fz) {
+    out.reason = "point cloud has no x, y, z fields inside its point_step";
+    return out;
+  }
+  const auto fi = find_field(msg, {"intensity", "reflectivity"});
+  const auto fr = find_field(msg, {"ring", "channel"});
+  const auto ft = find_field(msg, {"time", "t", "timestamp", "time_stamp"});
+  out.missing_ring = !fr;
+  out.missing_time = !ft;
+  scan.has_ring = fr.has_value();
+  scan.has_time = ft.has_value();
+  scan.points.reserve(static_cast<std::size_t>(msg.width) * msg.height);
+  for (std::uint32_t row = 0; row < msg.height; ++row) {
+    const std::uint8_t* base = msg.data + static_cast<std::size_t>(row) * msg.row_step;
+    for (std::uint32_t col = 0; col < msg.width; ++col) {
+      const std::uint8_t* p = base + static_cast<std::size_t>(col) * msg.point_step;
+      PointXYZIRT q;
+      q.x = static_cast<float>(fx->read(p));
+      q.y = static_cast<float>(fy->read(p));
+      q.z = static_cast<float>(fz->read(p));
+      if (fi) q.intensity = static_cast<float>(fi->read(p));
+      if (fr) {
+        const double r = fr->read(p);
+        q.ring = (r >= 0 && r < 65536) ? static_cast<std::uint16_t>(r) : 0;
+      }
+      if (ft) {
+        double t = ft->read(p);
+        if (ft->is_integer())
+          t *= 1e-9;  // Ouster/Nebula: nanoseconds
+        else if (t > 1e5)
+          t -= scan.stamp;  // absolute stamps (Hesai)
+        q.time = static_cast<float>(t);
+      }
+      scan.points.push_back(q);
+    }
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace munes::io

@@ -1,0 +1,103 @@
+// PointCloud2 decoding on crafted messages: a good cloud reads exactly, and
+// fields, rows or sizes that do not fit the message's data are refused with
+// a reason instead of read past its end (the crashes a damaged bag caused).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+
+#include "munes/io/point_cloud2.hpp"
+
+namespace {
+
+using munes::io::decode_point_cloud2;
+using munes::io::PointCloud2View;
+
+// Two points of x y z (float32), ring (uint16), t (uint32 nanoseconds); point_step 18.
+struct Cloud {
+  std::vector<std::uint8_t> bytes;
+  PointCloud2View view;
+  Cloud() {
+    view.stamp = 100.0;
+    view.height = 1;
+    view.width = 2;
+    view.point_step = 18;
+    view.row_step = 36;
+    view.fields = {
+        {"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {"ring", 12, 4, 1}, {"t", 14, 6, 1}};
+    for (int i = 0; i < 2; ++i) {
+      const float xyz[3] = {1.5f + i, -2.0f, 0.25f};
+      const std::uint16_t ring = static_cast<std::uint16_t>(7 + i);
+      const std::uint32_t t = 50'000'000u * i;
+      const std::size_t at = bytes.size();
+      bytes.resize(at + 18);
+      std::memcpy(&bytes[at], xyz, 12);
+      std::memcpy(&bytes[at + 12], &ring, 2);
+      std::memcpy(&bytes[at + 14], &t, 4);
+    }
+    view.data = bytes.data();
+    view.size = bytes.size();
+  }
+};
+
+TEST(PointCloud2, AGoodCloudReadsExactly) {
+  Cloud c;
+  munes::Scan scan;
+  const auto r = decode_point_cloud2(c.view, scan);
+  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_EQ(scan.points.size(), 2u);
+  EXPECT_EQ(scan.points[1].x, 2.5f);
+  EXPECT_EQ(scan.points[1].ring, 8);
+  EXPECT_FLOAT_EQ(scan.points[1].time, 0.05f);  // integer times are nanoseconds
+  EXPECT_TRUE(scan.has_ring);
+  EXPECT_FALSE(r.missing_time);
+}
+
+TEST(PointCloud2, AFieldOffsetThatWrapsRoundIsNotAField) {
+  Cloud c;
+  c.view.fields[0].offset = std::numeric_limits<std::uint32_t>::max() - 1;  // + 4 wraps to 2
+  munes::Scan scan;
+  const auto r = decode_point_cloud2(c.view, scan);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("no x, y, z"), std::string::npos) << r.reason;
+  c = Cloud();
+  c.view.fields[4].offset = std::numeric_limits<std::uint32_t>::max();  // t out of the point
+  EXPECT_TRUE(decode_point_cloud2(c.view, scan).missing_time);
+}
+
+TEST(PointCloud2, RowsThatRunPastTheDataAreRefused) {
+  munes::Scan scan;
+  Cloud c;
+  c.view.height = 2;
+  c.view.width = 1;
+  c.view.row_step = 1000;  // the second row starts far past the 36 bytes
+  EXPECT_FALSE(decode_point_cloud2(c.view, scan).ok);
+  c = Cloud();
+  c.view.height = 2;
+  c.view.row_step = 10;  // rows overlapping: shorter than a row of points
+  EXPECT_FALSE(decode_point_cloud2(c.view, scan).ok);
+  c = Cloud();
+  c.view.width = c.view.height = std::numeric_limits<std::uint32_t>::max();
+  c.view.point_step = c.view.row_step = std::numeric_limits<std::uint32_t>::max();
+  const auto r = decode_point_cloud2(c.view, scan);  // the byte count overflows 64 bits
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("shorter than its rows"), std::string::npos) << r.reason;
+  EXPECT_TRUE(scan.points.empty());
+  c = Cloud();
+  c.view.point_step = 0;
+  EXPECT_FALSE(decode_point_cloud2(c.view, scan).ok);
+  c = Cloud();
+  c.view.size = 35;  // one byte short
+  EXPECT_FALSE(decode_point_cloud2(c.view, scan).ok);
+}
+
+TEST(PointCloud2, AnEmptyCloudIsAScanOfNoPoints) {
+  Cloud c;
+  c.view.width = 0;
+  c.view.size = 0;
+  munes::Scan scan;
+  EXPECT_TRUE(decode_point_cloud2(c.view, scan).ok);
+  EXPECT_TRUE(scan.points.empty());
+}
+
+}  // namespace
