@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "munes/sim/building.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -74,6 +75,34 @@ TEST(HostileInput, YamlOfTheWrongShapeIsAnInputError) {
   expect_one_line_error("plan --building building1 --from 1:7,8 --to 2:7,8 --config " +
                             write("c.yaml", "planner: 3\n").string(),
                         "unknown key 'planner'");
+}
+
+// building1's spec with one value replaced by an absurd one.
+std::string absurd_spec(const std::string& name, const std::string& from, const std::string& to) {
+  std::string yaml = munes::sim::building_to_yaml(munes::sim::building_preset("building1"));
+  const std::size_t at = yaml.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  yaml.replace(at, from.size(), to);
+  return write(name, yaml).string();
+}
+
+TEST(HostileInput, AbsurdBuildingValuesAreNamedWithTheirRange) {
+  // An elevator that would take forever, a storey a million km high, a door
+  // wider than a continent, a 10 km plan: each hung or took gigabytes.
+  const struct {
+    const char *from, *to, *key;
+  } cases[] = {
+      {"speed: 1\n", "speed: 1e-300\n", "'elevators[0].speed' must be between 0.1 and 20 m/s"},
+      {"height: 3.6400000000000001", "height: 1e9", "'floors.height' must be between 2.5 and 20 m"},
+      {"width: 1}", "width: 1e9}", "doors[0].width' must be between 0.5 and 10 m"},
+      {"footprint: [0, 0, 40, 16]", "footprint: [0, 0, 10000, 16]",
+       "'footprint' must be between 1 and 500 m each way"}};
+  for (const auto& c : cases) {
+    const std::string spec = absurd_spec("absurd.yaml", c.from, c.to);
+    expect_one_line_error("plan --building " + spec + " --from 1:7,8 --to 2:7,8", c.key);
+    expect_one_line_error("simulate --building " + spec + " --out " + (work_dir() / "s").string(),
+                          c.key);
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -55,6 +56,18 @@ class Reader {
                   double fallback) const {
     const double v = number(parent, key, path, fallback);
     if (!(v > 0)) fail(path + "." + key, "must be positive");
+    return v;
+  }
+  /// A size or a rate a building can have: within [lo, hi] (`unit` for the
+  /// message). Bounds keep the simulation's and the raster's work finite.
+  double within(const YAML::Node& parent, const std::string& key, const std::string& path,
+                double fallback, double lo, double hi, const char* unit) const {
+    const double v = number(parent, key, path, fallback);
+    if (!(v >= lo && v <= hi)) {
+      char range[96];
+      std::snprintf(range, sizeof range, "must be between %g and %g %s", lo, hi, unit);
+      fail(path + (path.empty() ? "" : ".") + key, range);
+    }
     return v;
   }
   int integer(const YAML::Node& n, const std::string& field) const {
@@ -131,11 +144,19 @@ BuildingSpec parse_building_yaml(const std::string& text, const std::string& sou
   b.floor_count = r.integer(floors["count"], "floors.count");
   if (b.floor_count < 1 || b.floor_count > 200) r.fail("floors.count", "must be between 1 and 200");
   if (floors["lowest"]) b.lowest_floor = r.integer(floors["lowest"], "floors.lowest");
-  b.floor_height = r.positive(floors, "height", "floors", b.floor_height);
-  b.slab_thickness = r.positive(floors, "slab_thickness", "floors", b.slab_thickness);
-  b.wall_thickness = r.positive(root, "wall_thickness", "", b.wall_thickness);
+  b.floor_height = r.within(floors, "height", "floors", b.floor_height, 2.5, 20, "m");
+  b.slab_thickness = r.within(floors, "slab_thickness", "floors", b.slab_thickness, 0.05, 2, "m");
+  b.wall_thickness = r.within(root, "wall_thickness", "", b.wall_thickness, 0.05, 2, "m");
   if (!root["footprint"]) r.fail("footprint", "is required: [x0, y0, x1, y1]");
   b.footprint = r.rect(root["footprint"], "footprint");
+  // A building's plan, bounded so that its raster (0.5 m voxels on every
+  // floor) and its simulation stay within memory: 500 m a side, 4 km^2 of
+  // floor area in all.
+  const double width = b.footprint.x1 - b.footprint.x0, depth = b.footprint.y1 - b.footprint.y0;
+  if (!(width >= 1 && width <= 500 && depth >= 1 && depth <= 500))
+    r.fail("footprint", "must be between 1 and 500 m each way");
+  if (width * depth * b.floor_count > 4e6)
+    r.fail("footprint", "times floors.count must be at most 4 km^2 of floor area");
 
   if (const YAML::Node n = r.list(root, "spaces")) {
     for (size_t i = 0; i < n.size(); ++i) {
@@ -152,7 +173,7 @@ BuildingSpec parse_building_yaml(const std::string& text, const std::string& sou
           SpaceSpec::RoomDoor door;
           door.side = side_name(r.text(d[k], "side", q, "south"), r, q + ".side");
           door.at = r.number(d[k], "at", q, door.at);
-          door.width = r.positive(d[k], "width", q, door.width);
+          door.width = r.within(d[k], "width", q, door.width, 0.5, 10, "m");
           s.doors.push_back(door);
         }
       }
@@ -165,15 +186,15 @@ BuildingSpec parse_building_yaml(const std::string& text, const std::string& sou
       WallSpec w;
       w.from = r.point(n[i]["from"], p + ".from");
       w.to = r.point(n[i]["to"], p + ".to");
-      w.thickness = r.positive(n[i], "thickness", p, w.thickness);
+      w.thickness = r.within(n[i], "thickness", p, w.thickness, 0.05, 2, "m");
       w.floors = r.floors(n[i], p);
       if (const YAML::Node d = n[i]["doors"]) {
         for (size_t k = 0; k < d.size(); ++k) {
           const std::string q = p + ".doors[" + std::to_string(k) + "]";
           DoorSpec door;
           door.at = r.number(d[k], "at", q, 0.0);
-          door.width = r.positive(d[k], "width", q, door.width);
-          door.height = r.positive(d[k], "height", q, door.height);
+          door.width = r.within(d[k], "width", q, door.width, 0.5, 10, "m");
+          door.height = r.within(d[k], "height", q, door.height, 1.8, 20, "m");
           w.doors.push_back(door);
         }
       }
@@ -202,8 +223,8 @@ BuildingSpec parse_building_yaml(const std::string& text, const std::string& sou
         r.fail(p + ".up", "must be +x, -x, +y or -y");
       s.rise = r.positive(n[i], "rise", p, s.rise);
       s.tread = r.positive(n[i], "tread", p, s.tread);
-      s.floor_landing = r.positive(n[i], "floor_landing", p, s.floor_landing);
-      s.door_width = r.positive(n[i], "door_width", p, s.door_width);
+      s.floor_landing = r.within(n[i], "floor_landing", p, s.floor_landing, 0.5, 20, "m");
+      s.door_width = r.within(n[i], "door_width", p, s.door_width, 0.5, 10, "m");
       s.floors = r.floors(n[i], p);
       b.stairwells.push_back(s);
     }
@@ -218,14 +239,15 @@ BuildingSpec parse_building_yaml(const std::string& text, const std::string& sou
         const Eigen::Vector2d c = r.point(car, p + ".car");
         e.car_width = c.x();
         e.car_depth = c.y();
-        if (!(e.car_width > 0.5) || !(e.car_depth > 0.5))
-          r.fail(p + ".car", "must be at least 0.5 m each way");
+        if (!(e.car_width > 0.5) || !(e.car_depth > 0.5) || !(e.car_width <= 10) ||
+            !(e.car_depth <= 10))
+          r.fail(p + ".car", "must be between 0.5 and 10 m each way");
       }
       e.door = side_name(r.text(n[i], "door", p, e.door), r, p + ".door");
-      e.door_width = r.positive(n[i], "door_width", p, e.door_width);
-      e.speed = r.positive(n[i], "speed", p, e.speed);
-      e.acceleration = r.positive(n[i], "acceleration", p, e.acceleration);
-      e.door_time = r.positive(n[i], "door_time", p, e.door_time);
+      e.door_width = r.within(n[i], "door_width", p, e.door_width, 0.5, 10, "m");
+      e.speed = r.within(n[i], "speed", p, e.speed, 0.1, 20, "m/s");  // the fastest lifts: 20 m/s
+      e.acceleration = r.within(n[i], "acceleration", p, e.acceleration, 0.1, 5, "m/s^2");
+      e.door_time = r.within(n[i], "door_time", p, e.door_time, 0.5, 60, "s");
       e.floors = r.floors(n[i], p);
       e.initial_floor = n[i]["initial_floor"]
                             ? r.integer(n[i]["initial_floor"], p + ".initial_floor")
