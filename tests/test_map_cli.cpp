@@ -222,6 +222,35 @@ fs::path short_bag(const std::string& name, bool with_pressure,
   return bag;
 }
 
+TEST(MapCli, OneCorruptScanStampCostsOneScan) {
+  // The header of one scan says 4294967295 s; the recorder received it in turn.
+  const fs::path bag = work_dir() / "bad-stamp.bag";
+  {
+    io::BagWriter writer(bag.string());
+    std::size_t n = 0;
+    sim::SimulationSink sink;
+    sink.on_scan = [&](Scan s) {
+      const double received = s.stamp;
+      if (n++ == 40) s.stamp = 4294967295.0;
+      writer.write_scan("/velodyne_points", s, received);
+    };
+    sink.on_pressure = [&](const PressureSample& p) { writer.write_pressure("/pressure", p); };
+    sim::simulate(sim::building_preset("building1"), short_run(), sink);
+    writer.close();
+  }
+  const fs::path out = work_dir() / "bad-stamp-map";
+  const auto r = test::run_cli("map -q --bag " + bag.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("1 scans dropped: stamp ahead of the scans after it"), std::string::npos)
+      << r.out;
+  const nlohmann::json summary = read_json(out / "summary.json");
+  const auto info = io::read_bag_info(bag.string());
+  EXPECT_EQ(summary["scans"].get<std::size_t>() + 1, info.topics.front().topic == "/velodyne_points"
+                                                         ? info.topics.front().count
+                                                         : info.topics.back().count);
+  EXPECT_EQ(summary["skipped_scans"].get<std::size_t>(), 0u);
+}
+
 TEST(MapCli, TheBagPathAndTheInMemoryPathGiveTheSameTrajectory) {
   const sim::SimulationConfig c = short_run();
   mapping::Mapper mapper;

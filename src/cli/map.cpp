@@ -13,6 +13,7 @@
 #include "map_recording.hpp"
 #include "mount.hpp"
 #include "munes/core/error.hpp"
+#include "munes/core/stamp_outliers.hpp"
 #include "munes/io/atomic_file.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/map_folder.hpp"
@@ -129,6 +130,8 @@ MappedRecording map_recording(const MapOptions& o, const mapping::MappingConfig&
   MappedRecording out;
   BagStream stream(o.bag, options, config.use_pressure);
   BagStream::Item item;
+  StampOutlierFilter<Scan> stamps;
+  std::size_t read = 0;
   while (stream.next(&item)) {
     if (g_interrupted) {
       stream.stop();
@@ -139,10 +142,13 @@ MappedRecording map_recording(const MapOptions& o, const mapping::MappingConfig&
       mapper.add_pressure(*p);
       continue;
     }
-    mapper.add_scan(std::get<Scan>(item));
-    progress.update(mapper.scans(), expected);
+    if (auto released = stamps.push(std::move(std::get<Scan>(item)))) mapper.add_scan(*released);
+    progress.update(++read, expected);
   }
+  if (auto last = stamps.finish()) mapper.add_scan(*last);
   progress.finish();
+  if (stamps.dropped() > 0)
+    warn(std::to_string(stamps.dropped()) + " scans dropped: stamp ahead of the scans after it");
   out.bag = stream.report();
   std::signal(SIGINT, previous_int);
   std::signal(SIGTERM, previous_term);

@@ -8,10 +8,12 @@
 
 #include "commands.hpp"
 #include "munes/core/error.hpp"
+#include "munes/core/stamp_outliers.hpp"
 #include "munes/io/atomic_file.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/tum.hpp"
 #include "munes/odometry/lidar_odometry.hpp"
+#include "progress.hpp"
 
 namespace munes::cli {
 
@@ -32,23 +34,26 @@ int run_odometry(const OdometryOptions& o) {
   odometry::LidarOdometry odom(config, [](const std::string& message) {
     std::fprintf(stderr, "munes: warning: %s\n", message.c_str());
   });
-  const bool progress = !o.quiet && isatty(2);
+  Progress progress("odometry: scans", o.quiet);
   const auto start = std::chrono::steady_clock::now();
   io::BagReadOptions options;
   options.scan_topic = o.scan_topic;
+  StampOutlierFilter<Scan> stamps;
+  std::size_t read = 0;
   const io::BagReadReport report = io::read_bag(
       o.bag, options,
       [&](const Scan& scan) {
-        odom.process(scan);
-        const std::size_t done = odom.summary().scans;
-        if (progress && (done % 50 == 0 || done == expected))
-          std::fprintf(stderr, "\rodometry: scan %zu / %llu", done,
-                       static_cast<unsigned long long>(expected));
+        if (auto released = stamps.push(scan)) odom.process(*released);
+        progress.update(++read, expected);
       },
       nullptr);
-  if (progress) std::fprintf(stderr, "\n");
+  if (auto last = stamps.finish()) odom.process(*last);
+  progress.finish();
   for (const std::string& w : report.warnings)
     std::fprintf(stderr, "munes: warning: %s\n", w.c_str());
+  if (stamps.dropped() > 0)
+    std::fprintf(stderr, "munes: warning: %zu scans dropped: stamp ahead of the scans after it\n",
+                 stamps.dropped());
   if (odom.trajectory().empty())
     throw InputError("no scan in '" + o.bag + "' could be used (all empty or invalid)");
   io::write_tum(o.out, odom.trajectory());

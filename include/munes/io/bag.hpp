@@ -62,6 +62,9 @@ class BagWriter {
   /// sensor_msgs/PointCloud2 in the Velodyne driver's layout: x y z intensity
   /// (float32), ring (uint16), time (float32), point_step 22.
   void write_scan(const std::string& topic, const Scan& scan);
+  /// The same received at `receive_stamp` (the bag's time of the message),
+  /// which may differ from the header's stamp, as a recorder's does.
+  void write_scan(const std::string& topic, const Scan& scan, double receive_stamp);
   /// sensor_msgs/FluidPressure, fluid_pressure in Pa.
   void write_pressure(const std::string& topic, const PressureSample& sample,
                       const std::string& frame_id = "barometer");

@@ -194,12 +194,16 @@ std::uint8_t* put_point(std::uint8_t* out, const Point& p, const Last& last) {
 }  // namespace
 
 void BagWriter::write_scan(const std::string& topic, const Scan& scan) {
+  write_scan(topic, scan, scan.stamp);
+}
+
+void BagWriter::write_scan(const std::string& topic, const Scan& scan, double receive_stamp) {
   sensor_msgs::PointCloud2 msg = cloud_message(scan.stamp, scan.frame_id, scan.points.size(),
                                                "time", sensor_msgs::PointField::FLOAT32);
   msg.header.seq = impl_->scan_seq++;
   std::uint8_t* out = msg.data.data();
   for (const PointXYZIRT& p : scan.points) out = put_point(out, p, p.time);
-  impl_->bag.write(topic, msg.header.stamp, msg);
+  impl_->bag.write(topic, to_ros(receive_stamp), msg);
 }
 
 void BagWriter::write_pressure(const std::string& topic, const PressureSample& sample,
