@@ -101,3 +101,79 @@ TEST(PointCloud2, AnEmptyCloudIsAScanOfNoPoints) {
 }
 
 }  // namespace
+
+namespace {
+
+// ROS1 wire format, little-endian.
+struct Wire {
+  std::vector<std::uint8_t> b;
+  template <typename T>
+  Wire& put(T v) {
+    const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
+    b.insert(b.end(), p, p + sizeof v);
+    return *this;
+  }
+  Wire& text(const std::string& s) {
+    put(static_cast<std::uint32_t>(s.size()));
+    b.insert(b.end(), s.begin(), s.end());
+    return *this;
+  }
+};
+
+// The serialised form of Cloud(): header, 2 x 1 points, five fields, 36 data bytes.
+Wire serialised_cloud() {
+  const Cloud c;
+  Wire w;
+  w.put<std::uint32_t>(3).put<std::uint32_t>(100).put<std::uint32_t>(500000000).text("velodyne");
+  w.put<std::uint32_t>(1).put<std::uint32_t>(2).put<std::uint32_t>(5);
+  for (const auto& f : c.view.fields)
+    w.text(f.name).put<std::uint32_t>(f.offset).put<std::uint8_t>(f.datatype).put<std::uint32_t>(1);
+  w.put<std::uint8_t>(0).put<std::uint32_t>(18).put<std::uint32_t>(36).put<std::uint32_t>(36);
+  w.b.insert(w.b.end(), c.bytes.begin(), c.bytes.end());
+  w.put<std::uint8_t>(1);
+  return w;
+}
+
+TEST(PointCloud2Wire, ASerialisedCloudParsesAndDecodes) {
+  const Wire w = serialised_cloud();
+  munes::io::PointCloud2View view;
+  std::string why;
+  ASSERT_TRUE(munes::io::parse_point_cloud2(w.b.data(), w.b.size(), view, why)) << why;
+  EXPECT_DOUBLE_EQ(view.stamp, 100.5);
+  EXPECT_EQ(view.frame_id, "velodyne");
+  munes::Scan scan;
+  ASSERT_TRUE(decode_point_cloud2(view, scan).ok);
+  EXPECT_EQ(scan.points.size(), 2u);
+  EXPECT_EQ(scan.points[0].x, 1.5f);
+}
+
+TEST(PointCloud2Wire, DamagedLengthsAndTruncationAreRefused) {
+  const Wire good = serialised_cloud();
+  munes::io::PointCloud2View view;
+  std::string why;
+  for (std::size_t n = 0; n < good.b.size(); ++n)  // every truncation
+    EXPECT_FALSE(munes::io::parse_point_cloud2(good.b.data(), n, view, why)) << n;
+  // A length field set to 0xffffffff anywhere it stands: the frame id, the
+  // field count, a field's name, the data.
+  for (std::size_t at : {std::size_t{12}, std::size_t{32}, std::size_t{36}}) {
+    Wire bad = good;
+    for (int k = 0; k < 4; ++k) bad.b[at + k] = 0xff;
+    EXPECT_FALSE(munes::io::parse_point_cloud2(bad.b.data(), bad.b.size(), view, why)) << at;
+    EXPECT_NE(why.find("damaged"), std::string::npos);
+  }
+}
+
+TEST(PointCloud2Wire, FluidPressureParsesAndATruncatedOneIsRefused) {
+  Wire w;
+  w.put<std::uint32_t>(0).put<std::uint32_t>(7).put<std::uint32_t>(0).text("baro");
+  w.put<double>(101325.0).put<double>(6.25);
+  munes::PressureSample s;
+  std::string why;
+  ASSERT_TRUE(munes::io::parse_fluid_pressure(w.b.data(), w.b.size(), s, why));
+  EXPECT_EQ(s.stamp, 7.0);
+  EXPECT_EQ(s.pressure_pa, 101325.0);
+  EXPECT_EQ(s.variance, 6.25);
+  EXPECT_FALSE(munes::io::parse_fluid_pressure(w.b.data(), w.b.size() - 1, s, why));
+}
+
+}  // namespace

@@ -88,7 +88,82 @@ bool rows_fit(const PointCloud2View& msg) {
   return span <= msg.size;
 }
 
+// Little-endian reads over a buffer; any read past its end fails the whole parse.
+class WireReader {
+ public:
+  WireReader(const std::uint8_t* p, std::size_t n) : p_(p), n_(n) {}
+  template <typename T>
+  bool get(T& v) {
+    if (n_ - at_ < sizeof(T) || at_ > n_) return false;
+    std::memcpy(&v, p_ + at_, sizeof(T));
+    at_ += sizeof(T);
+    return true;
+  }
+  bool bytes(std::uint32_t len, const std::uint8_t** where) {
+    if (len > n_ - at_) return false;
+    *where = p_ + at_;
+    at_ += len;
+    return true;
+  }
+  bool text(std::string& s) {
+    std::uint32_t len = 0;
+    const std::uint8_t* where = nullptr;
+    if (!get(len) || !bytes(len, &where)) return false;
+    s.assign(reinterpret_cast<const char*>(where), len);
+    return true;
+  }
+  // std_msgs/Header: seq, stamp (sec, nsec), frame_id.
+  bool header(double& stamp, std::string& frame) {
+    std::uint32_t seq = 0, sec = 0, nsec = 0;
+    if (!get(seq) || !get(sec) || !get(nsec) || !text(frame)) return false;
+    stamp = sec + nsec * 1e-9;
+    return true;
+  }
+  std::size_t left() const { return n_ - at_; }
+
+ private:
+  const std::uint8_t* p_;
+  std::size_t n_, at_ = 0;
+};
+
 }  // namespace
+
+bool parse_point_cloud2(const std::uint8_t* bytes, std::size_t size, PointCloud2View& out,
+                        std::string& reason) {
+  WireReader r(bytes, size);
+  std::uint32_t fields = 0, data_size = 0;
+  std::uint8_t bigendian = 0, dense = 0;
+  reason = "a damaged PointCloud2 message (its lengths run past its end)";
+  if (!r.header(out.stamp, out.frame_id) || !r.get(out.height) || !r.get(out.width) ||
+      !r.get(fields))
+    return false;
+  // Each field takes at least 13 bytes: a count beyond what is left is damage.
+  if (fields > r.left() / 13) return false;
+  out.fields.clear();
+  for (std::uint32_t i = 0; i < fields; ++i) {
+    PointFieldView f;
+    if (!r.text(f.name) || !r.get(f.offset) || !r.get(f.datatype) || !r.get(f.count)) return false;
+    out.fields.push_back(std::move(f));
+  }
+  if (!r.get(bigendian) || !r.get(out.point_step) || !r.get(out.row_step) || !r.get(data_size) ||
+      !r.bytes(data_size, &out.data) || !r.get(dense))
+    return false;
+  out.is_bigendian = bigendian != 0;
+  out.size = data_size;
+  reason.clear();
+  return true;
+}
+
+bool parse_fluid_pressure(const std::uint8_t* bytes, std::size_t size, PressureSample& out,
+                          std::string& reason) {
+  WireReader r(bytes, size);
+  std::string frame;
+  if (!r.header(out.stamp, frame) || !r.get(out.pressure_pa) || !r.get(out.variance)) {
+    reason = "a damaged FluidPressure message (shorter than its fields)";
+    return false;
+  }
+  return true;
+}
 
 PointCloud2Decode decode_point_cloud2(const PointCloud2View& msg, Scan& scan) {
   PointCloud2Decode out;

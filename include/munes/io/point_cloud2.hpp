@@ -33,6 +33,17 @@ struct PointCloud2Decode {
   bool missing_ring = false, missing_time = false;
 };
 
+/// Parses a serialised sensor_msgs/PointCloud2 (ROS1 wire format, as a bag
+/// stores it) into a view pointing into `bytes`, every length checked
+/// against `size`: a damaged message is refused with a reason, never read
+/// past its end (rosbag's own deserialiser crashed on such bytes).
+bool parse_point_cloud2(const std::uint8_t* bytes, std::size_t size, PointCloud2View& out,
+                        std::string& reason);
+
+/// The same for a serialised sensor_msgs/FluidPressure.
+bool parse_fluid_pressure(const std::uint8_t* bytes, std::size_t size, PressureSample& out,
+                          std::string& reason);
+
 /// Fills `scan` from the view. x y z must be there; intensity (or
 /// reflectivity), ring (or channel) and time (t, timestamp, time_stamp) are
 /// taken when present, of any numeric type: integer times are nanoseconds,

@@ -319,32 +319,21 @@ void BagWriter::close() {
 
 namespace {
 
-// A view of the message for the ROS-free decoder (point_cloud2.hpp).
-PointCloud2View view_of(const sensor_msgs::PointCloud2& msg) {
-  PointCloud2View v;
-  v.stamp = msg.header.stamp.toSec();
-  v.frame_id = msg.header.frame_id;
-  v.height = msg.height;
-  v.width = msg.width;
-  v.point_step = msg.point_step;
-  v.row_step = msg.row_step;
-  v.is_bigendian = msg.is_bigendian;
-  for (const sensor_msgs::PointField& f : msg.fields)
-    v.fields.push_back({f.name, f.offset, f.datatype, f.count});
-  v.data = msg.data.data();
-  v.size = msg.data.size();
-  return v;
-}
-
-// The message as M, or null when it is not one or does not deserialise.
-template <typename M>
-boost::shared_ptr<M> instantiate_or_null(const rosbag::MessageInstance& m) {
+// A message's bytes as the bag stores them, for the ROS-free, bounds-checked
+// parsers (point_cloud2.hpp): rosbag's deserialiser trusts the lengths it
+// reads and crashed on damaged bytes. A length beyond the file is damage.
+bool serialized(const rosbag::MessageInstance& m, const char* type, std::uintmax_t file_size,
+                std::vector<std::uint8_t>& out) {
+  if (m.getDataType() != type) return false;  // another type on the topic
   try {
-    return m.instantiate<M>();
-  } catch (const rosbag::BagException&) {
-    return nullptr;
-  } catch (const ros::Exception&) {
-    return nullptr;
+    const std::uint32_t n = m.size();
+    if (n > file_size) return false;
+    out.resize(n);
+    ros::serialization::OStream stream(out.data(), n);
+    m.write(stream);
+    return true;
+  } catch (const std::exception&) {
+    return false;
   }
 }
 
@@ -363,17 +352,21 @@ BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
     if (on_scan) topics.push_back(options.scan_topic);
     if (on_pressure) topics.push_back(options.pressure_topic);
     rosbag::View view(bag, rosbag::TopicQuery(topics));
+    const std::uintmax_t file_size = fs::file_size(path);
+    std::vector<std::uint8_t> raw;
     Scan scan;
     for (const rosbag::MessageInstance& m : view) {
       if (on_scan && m.getTopic() == options.scan_topic) {
         // A message that does not deserialise (another type on the topic,
         // damaged bytes) is skipped and counted; the rest is still read.
-        const auto cloud = instantiate_or_null<sensor_msgs::PointCloud2>(m);
-        if (!cloud) {
+        PointCloud2View view;
+        std::string why;
+        if (!serialized(m, "sensor_msgs/PointCloud2", file_size, raw) ||
+            !parse_point_cloud2(raw.data(), raw.size(), view, why)) {
           ++report.skipped_messages;
           continue;
         }
-        const PointCloud2Decode decoded = decode_point_cloud2(view_of(*cloud), scan);
+        const PointCloud2Decode decoded = decode_point_cloud2(view, scan);
         const bool no_ring = decoded.missing_ring, no_time = decoded.missing_time;
         if (!decoded.ok) {
           ++report.skipped_messages;
@@ -392,15 +385,13 @@ BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
         ++report.scans;
         on_scan(scan);
       } else if (on_pressure && m.getTopic() == options.pressure_topic) {
-        const auto fp = instantiate_or_null<sensor_msgs::FluidPressure>(m);
-        if (!fp) {
+        PressureSample s;
+        std::string why;
+        if (!serialized(m, "sensor_msgs/FluidPressure", file_size, raw) ||
+            !parse_fluid_pressure(raw.data(), raw.size(), s, why)) {
           ++report.skipped_messages;
           continue;
         }
-        PressureSample s;
-        s.stamp = fp->header.stamp.toSec();
-        s.pressure_pa = fp->fluid_pressure;
-        s.variance = fp->variance;
         ++report.pressure_samples;
         on_pressure(s);
       }
