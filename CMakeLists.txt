@@ -10,6 +10,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(MUNES_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MUNES_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MUNES_FUZZ "Build the libFuzzer targets of fuzz/ (clang; make fuzz)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
@@ -92,4 +93,17 @@ if(MUNES_BUILD_TESTS)
 endif()
 if(MUNES_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+# ---------------------------------------------------------------- fuzzing
+# `make fuzz` configures a clang build with this on; the library is then
+# compiled with -fsanitize=fuzzer-no-link,address,undefined.
+if(MUNES_FUZZ)
+  file(GLOB MUNES_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fuzz/fuzz_*.cpp)
+  foreach(src ${MUNES_FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE munes)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()

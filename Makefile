@@ -3,7 +3,10 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all build setup test demo bench format clean
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+
+.PHONY: all build setup test demo bench fuzz format clean
 
 all: build
 
@@ -22,6 +25,16 @@ demo: build
 
 bench: build
 	@$(BUILD)/bin/bench_simulate
+
+# libFuzzer with ASan and UBSan (clang-14): each target of fuzz/ for
+# FUZZ_SECONDS, findings kept in fuzz/findings/.
+fuzz: build
+	@CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DMUNES_FUZZ=ON -DMUNES_BUILD_TESTS=OFF -DMUNES_BUILD_BENCH=OFF \
+	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
+	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
+	@cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_ros_messages fuzz_files fuzz_yaml
+	@bash scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS) $(BUILD)/bin/munes
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')

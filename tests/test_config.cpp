@@ -92,6 +92,8 @@ TEST(Config, WrongKeysAndValuesAreNamed) {
   EXPECT_NE(error("format: munes.config/9\n").find("munes.config/1"), std::string::npos);
   EXPECT_NE(error("graph: [1, 2\n").find("not valid YAML"), std::string::npos);
   EXPECT_NE(error("graph:\n  z_sigma_m: [1, 2]\n").find("a list or a map"), std::string::npos);
+  // Found by fuzz_yaml: a key that is a list threw out of yaml-cpp uncaught.
+  EXPECT_NE(error("graph:\n  ? [1, 2]\n  : 3\n").find("is not a name"), std::string::npos);
 }
 
 TEST(Config, AFlagGivenOverridesTheFile) {

@@ -84,7 +84,10 @@ void read_value(const std::string& source, const std::string& key, const YAML::N
 void flatten(const YAML::Node& node, const std::string& prefix,
              std::vector<std::pair<std::string, YAML::Node>>& out) {
   for (const auto& item : node) {
-    const std::string key = (prefix.empty() ? "" : prefix + ".") + item.first.as<std::string>();
+    if (!item.first.IsScalar())
+      throw InputError("a key under '" + (prefix.empty() ? std::string("the top") : prefix) +
+                       "' is not a name");
+    const std::string key = (prefix.empty() ? "" : prefix + ".") + item.first.Scalar();
     if (item.second.IsMap() && item.second.size() > 0)
       flatten(item.second, key, out);
     else
@@ -145,9 +148,16 @@ Parameters from_yaml(const std::string& yaml, const std::string& source) {
   if (root.IsNull()) return p;
   if (!root.IsMap()) throw InputError(source + ": expected a map of sections");
   std::vector<std::pair<std::string, YAML::Node>> values;
-  flatten(root, "", values);
+  try {
+    flatten(root, "", values);
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
   std::map<std::string, bool> seen;
-  for (const auto& [key, node] : values) {
+  for (const auto& entry : values) {
+    // Named, not a structured binding: the lambda below captures them (clang 14).
+    const std::string& key = entry.first;
+    const YAML::Node& node = entry.second;
     if (key == "format") {
       if (node.IsScalar() && node.Scalar() == kFormat) continue;
       bad_value(source, key, kFormat, node);

@@ -125,6 +125,10 @@ std::string side_name(const std::string& s, const Reader& r, const std::string& 
 
 }  // namespace
 
+namespace {
+BuildingSpec building_from_node(const YAML::Node& root, const Reader& r);
+}  // namespace
+
 BuildingSpec parse_building_yaml(const std::string& text, const std::string& source) {
   Reader r(source);
   YAML::Node root;
@@ -135,6 +139,18 @@ BuildingSpec parse_building_yaml(const std::string& text, const std::string& sou
                      std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
   }
   if (!root || !root.IsMap()) throw InputError("building spec " + source + ": not a YAML mapping");
+  // yaml-cpp throws on a node of an unexpected shape deep in the tree (a
+  // key looked up in a list): that is the spec's fault, said as such.
+  try {
+    return building_from_node(root, r);
+  } catch (const YAML::Exception& e) {
+    throw InputError("building spec " + source + ": a field has the wrong shape (" + e.msg + ")");
+  }
+}
+
+namespace {
+
+BuildingSpec building_from_node(const YAML::Node& root, const Reader& r) {
   BuildingSpec b;
   b.name = r.text(root, "name", "", b.name);
   const YAML::Node floors = root["floors"];
@@ -261,6 +277,8 @@ BuildingSpec parse_building_yaml(const std::string& text, const std::string& sou
   validate(b);
   return b;
 }
+
+}  // namespace
 
 void validate(const BuildingSpec& b) {
   Reader r("'" + b.name + "'");

@@ -1,0 +1,15 @@
+// PointCloud2 and FluidPressure from a bag's message bytes.
+#include "fuzz_input.hpp"
+#include "munes/io/point_cloud2.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  munes::io::PointCloud2View view;
+  std::string why;
+  if (munes::io::parse_point_cloud2(data, size, view, why)) {
+    munes::Scan scan;
+    munes::io::decode_point_cloud2(view, scan);
+  }
+  munes::PressureSample sample;
+  munes::io::parse_fluid_pressure(data, size, sample, why);
+  return 0;
+}
