@@ -98,6 +98,11 @@ TEST(PointCloud2, AnEmptyCloudIsAScanOfNoPoints) {
   munes::Scan scan;
   EXPECT_TRUE(decode_point_cloud2(c.view, scan).ok);
   EXPECT_TRUE(scan.points.empty());
+  // Found by fuzz_ros_messages: 4e9 rows of no points, walked one by one
+  // (seconds under the sanitizers), are no points.
+  c.view.height = std::numeric_limits<std::uint32_t>::max();
+  EXPECT_TRUE(decode_point_cloud2(c.view, scan).ok);
+  EXPECT_TRUE(scan.points.empty());
 }
 
 }  // namespace

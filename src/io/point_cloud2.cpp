@@ -190,8 +190,10 @@ PointCloud2Decode decode_point_cloud2(const PointCloud2View& msg, Scan& scan) {
   out.missing_time = !ft;
   scan.has_ring = fr.has_value();
   scan.has_time = ft.has_value();
-  scan.points.reserve(static_cast<std::size_t>(msg.width) * msg.height);
-  for (std::uint32_t row = 0; row < msg.height; ++row) {
+  // No points: done (a height of 4e9 rows of width 0 would loop for seconds).
+  const std::uint32_t rows = msg.width == 0 ? 0 : msg.height;
+  scan.points.reserve(static_cast<std::size_t>(msg.width) * rows);
+  for (std::uint32_t row = 0; row < rows; ++row) {
     const std::uint8_t* base = msg.data + static_cast<std::size_t>(row) * msg.row_step;
     for (std::uint32_t col = 0; col < msg.width; ++col) {
       const std::uint8_t* p = base + static_cast<std::size_t>(col) * msg.point_step;
