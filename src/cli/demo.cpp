@@ -1,5 +1,5 @@
-// `munes demo`: the whole system on built-in simulated data. Simulate
-// building1's tour (stairs up, elevator down), map the recording as `munes
+// `munes demo`: the whole system on built-in simulated data (eval::demo_run).
+// Simulate the tour, map the recording as `munes
 // map` does, build the navigation map from the mapped folder, plan the
 // paper's example with the car waiting on either floor and a multi-stop
 // tour, evaluate against the simulator's truth and write the report.
@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "map_recording.hpp"
 #include "munes/core/error.hpp"
+#include "munes/eval/demo_run.hpp"
 #include "munes/eval/map_folder_evaluation.hpp"
 #include "munes/io/atomic_file.hpp"
 #include "munes/io/result_bag.hpp"
@@ -27,15 +28,6 @@
 namespace munes::cli {
 namespace {
 namespace fs = std::filesystem;
-
-// The paper's example in building1's frame: the same spot on both floors, in
-// the corridor between the stairwell (x 1-3.6 m) and the elevator (x 12.3 m),
-// where the stairs take about as long as a ride with the car at hand (20.9 s
-// against 22.5 s on the mapped map), so the car's floor decides. The tour's
-// stops lie along the corridors the recording walked.
-constexpr const char* kExampleFrom = "1:6,8";
-constexpr const char* kExampleTo = "2:6,8";
-const std::vector<std::string> kTourStops{"1:7,8", "2:13,8", "1:30,8", "2:4,8"};
 
 // A folder the demo may write into: missing, empty, or an earlier demo's.
 void check_demo_folder(const std::string& dir) {
@@ -88,6 +80,7 @@ PlannedRoute finish_route(std::string name, std::string file, std::vector<planni
 
 std::vector<PlannedRoute> plan_routes(const std::string& map_dir, const io::MapFolder& map,
                                       const config::Parameters& params) {
+  const eval::DemoRun demo = eval::demo_run();
   NavigationOptions nav = navigation_options(params);
   nav.map_dir = map_dir;
   const voxel::NavigationMap navigation = load_navigation_map(nav);
@@ -98,14 +91,14 @@ std::vector<PlannedRoute> plan_routes(const std::string& map_dir, const io::MapF
   for (int floor : {car.floors_served.front(), car.floors_served.back()}) {
     const std::string assignment = car.id + "=" + std::to_string(floor);
     const planning::CarFloors cars = planner.with_assignments(planner.map_cars(), {assignment});
-    planning::Leg leg = planner.plan(planning::parse_location(kExampleFrom),
-                                     planning::parse_location(kExampleTo), cars);
+    planning::Leg leg = planner.plan(planning::parse_location(demo.example_from),
+                                     planning::parse_location(demo.example_to), cars);
     routes.push_back(finish_route(
         "the paper's example, car " + car.id + " on floor " + std::to_string(floor),
         "plans/car-on-floor-" + std::to_string(floor) + ".json", {std::move(leg)}, {0, 1}));
   }
   std::vector<planning::Location> stops;
-  for (const std::string& s : kTourStops) stops.push_back(planning::parse_location(s));
+  for (const std::string& s : demo.tour_stops) stops.push_back(planning::parse_location(s));
   planning::TourSolver solver(planner, stops, planner.map_cars());
   planning::Tour tour = solver.solve({});
   routes.push_back(
@@ -163,9 +156,10 @@ int run_demo(const DemoOptions& d) {
   std::fflush(stdout);
 
   SimulateOptions sim;
-  sim.scenario = "tour";
-  sim.building = "building1";
-  sim.seed = 1;
+  const eval::DemoRun demo = eval::demo_run();
+  sim.scenario = demo.scenario;
+  sim.building = demo.building;
+  sim.seed = demo.seed;
   sim.out = recording;
   sim.quiet = d.quiet;
   const SimulationSummary simulated = simulate_to_folder(sim);

@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
   // munes demo
   DemoOptions demo = demo_options(params);
   auto* demo_cmd = app.add_subcommand(
-      "demo", "the whole system on building1's simulated tour: map, plans, evaluation, report");
+      "demo", "the whole system on a simulated tour of the paper's building: map, plans, report");
   demo_cmd->add_option("--out", demo.out, "output folder")->capture_default_str();
   demo_cmd->add_flag("-q,--quiet", demo.quiet, "print nothing but errors");
   add_config(demo_cmd);
