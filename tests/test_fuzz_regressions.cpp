@@ -1,16 +1,13 @@
 // Every input a fuzz target once crashed on (fuzz/regressions/<target>/),
-// fed to the same readers as the target does: each now ends in a result or
-// an InputError, never in another exception.
+// fed to the same reader as the target (fuzz/yaml_input.hpp): each now ends
+// in a result or an InputError, never in another exception.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "munes/config/parameters.hpp"
-#include "munes/core/error.hpp"
-#include "munes/sim/building.hpp"
-#include "munes/sim/scenario.hpp"
+#include "../fuzz/yaml_input.hpp"
 
 namespace {
 
@@ -33,20 +30,7 @@ TEST(FuzzRegressions, YamlInputsEndInAResultOrAnInputError) {
   ASSERT_FALSE(found.empty());
   for (const std::string& data : found) {
     ASSERT_FALSE(data.empty());
-    const std::string text = data.substr(1);
-    try {
-      switch (static_cast<unsigned char>(data[0]) % 3) {  // as fuzz/fuzz_yaml.cpp picks
-        case 0:
-          munes::sim::parse_building_yaml(text);
-          break;
-        case 1:
-          munes::sim::parse_route_yaml(text);
-          break;
-        default:
-          munes::config::from_yaml(text, "fuzz");
-      }
-    } catch (const munes::InputError&) {
-    }
+    munes::fuzz::read_yaml_input(reinterpret_cast<const std::uint8_t*>(data.data()), data.size());
   }
 }
 
