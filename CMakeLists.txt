@@ -21,6 +21,10 @@ find_package(nlohmann_json REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(CLI11 CONFIG QUIET)
+# A bag's chunks may be bz2 or lz4 compressed (bag_codec.cpp).
+find_package(BZip2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 
 include(cmake/RosBag.cmake)
 
@@ -50,7 +54,8 @@ target_include_directories(munes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_link_libraries(munes PUBLIC Eigen3::Eigen TBB::tbb yaml-cpp spdlog::spdlog
-                      nlohmann_json::nlohmann_json PRIVATE embree Ceres::ceres nanoflann::nanoflann)
+                      nlohmann_json::nlohmann_json PRIVATE embree Ceres::ceres nanoflann::nanoflann
+                      BZip2::BZip2 PkgConfig::LZ4)
 target_compile_options(munes PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # ---------------------------------------------------------------- ROS1 bag adapter

@@ -104,7 +104,7 @@ TEST(Bag, MissingFileIsInputError) {
   EXPECT_THROW(io::read_bag_info("/nonexistent/dir/x.bag"), InputError);
 }
 
-TEST(Bag, TruncatedFileIsInputError) {
+TEST(Bag, ATruncatedFileReadsItsBeginningAndSaysSo) {
   const fs::path dir = temp_dir("truncated");
   const std::string path = (dir / "run.bag").string();
   {
@@ -114,13 +114,15 @@ TEST(Bag, TruncatedFileIsInputError) {
   }
   const auto size = fs::file_size(path);
   fs::resize_file(path, size / 3);
-  EXPECT_THROW(
-      {
-        io::read_bag_info(path);
-        io::read_bag(
-            path, {}, [](const Scan&) {}, nullptr);
-      },
-      InputError);
+  const io::BagInfo info = io::read_bag_info(path);
+  EXPECT_NE(info.damage.find("the file ends inside a record"), std::string::npos) << info.damage;
+  std::vector<double> stamps;
+  const io::BagReadReport report = io::read_bag(
+      path, {}, [&](const Scan& s) { stamps.push_back(s.stamp); }, nullptr);
+  // A third of the file: six of the 20 scans whole, the seventh cut.
+  ASSERT_EQ(stamps.size(), 6u);
+  for (std::size_t k = 0; k < stamps.size(); ++k) EXPECT_DOUBLE_EQ(stamps[k], 1.0 + k);
+  ASSERT_FALSE(report.warnings.empty());
   // Not a bag at all.
   std::ofstream(dir / "text.bag") << "hello\n";
   EXPECT_THROW(io::read_bag_info((dir / "text.bag").string()), InputError);

@@ -213,7 +213,7 @@ TEST(SimulateCli, BadInputGetsOneLineAndNonZeroExit) {
   const fs::path junk = fs::temp_directory_path() / "munes_junk.bag";
   std::ofstream(junk) << "#ROSBAG V2.0\ngarbage";
   EXPECT_EQ(run("bag info " + junk.string(), &text), 2);
-  EXPECT_NE(text.find("cannot read bag"), std::string::npos) << text;
+  EXPECT_NE(text.find("no record after its '#ROSBAG V2.0' line"), std::string::npos) << text;
   EXPECT_EQ(run("--version", &text), 0);
   EXPECT_NE(text.find("munes 0."), std::string::npos);
 }

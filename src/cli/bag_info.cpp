@@ -17,6 +17,7 @@ int run_bag_info(const BagInfoOptions& o) {
     j["start"] = info.start;
     j["end"] = info.end;
     j["duration_s"] = info.duration();
+    if (!info.damage.empty()) j["damage"] = info.damage;
     for (const auto& t : info.topics)
       j["topics"].push_back(
           {{"topic", t.topic}, {"type", t.type}, {"count", t.count}, {"rate_hz", t.rate_hz()}});
@@ -33,6 +34,7 @@ int run_bag_info(const BagInfoOptions& o) {
   for (const auto& t : info.topics)
     std::printf("  %-24s %8llu msgs @ %7.2f Hz : %s\n", t.topic.c_str(),
                 static_cast<unsigned long long>(t.count), t.rate_hz(), t.type.c_str());
+  if (!info.damage.empty()) std::fprintf(stderr, "warning: %s\n", info.damage.c_str());
   return kOk;
 }
 

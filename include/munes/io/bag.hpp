@@ -1,7 +1,8 @@
 #pragma once
-// ROS1 bag reading and writing behind plain munes types. The implementation
-// (src/io/rosbag/) is compiled as C++17 against Debian's rosbag_storage; no
-// ROS type appears here. Errors on bad files are munes::InputError.
+// ROS1 bag reading and writing behind plain munes types. Reading is our own
+// checked reader of the bag format (bag_file.hpp); writing (src/io/rosbag/)
+// is compiled as C++17 against Debian's rosbag_storage; no ROS type appears
+// here. Errors on bad files are munes::InputError.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -31,11 +32,13 @@ struct BagInfo {
   double start = 0;
   double end = 0;
   std::vector<BagTopicInfo> topics;
+  std::string damage;  ///< what was damaged and skipped, empty for a sound bag
   double duration() const { return end - start; }
 };
 
 /// Topics, types, counts and time span, like `rosbag info`. Throws InputError
-/// for a missing, unreadable or truncated file.
+/// for a missing or unreadable file or one that is not a ROS bag 2.0; a
+/// damaged or cut bag gives what is readable and says what was not.
 BagInfo read_bag_info(const std::string& path);
 
 /// A solid shown in RViz: a box or an upright cylinder, with a label.
@@ -49,12 +52,15 @@ struct Marker {
   float r = 1, g = 1, b = 1, a = 0.5f;
 };
 
+/// How a writer compresses its chunks (rosbag record's --bz2 and --lz4).
+enum class BagCompression { None, Bz2, Lz4 };
+
 /// Writes a bag atomically: messages go to `<path>.part`, renamed to `path`
 /// by close(). A writer destroyed without close() removes the partial file,
 /// so a failed run never leaves a bag that looks whole.
 class BagWriter {
  public:
-  explicit BagWriter(const std::string& path);
+  explicit BagWriter(const std::string& path, BagCompression compression = BagCompression::None);
   ~BagWriter();
   BagWriter(const BagWriter&) = delete;
   BagWriter& operator=(const BagWriter&) = delete;

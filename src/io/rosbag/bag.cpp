@@ -1,10 +1,10 @@
-// ROS1 bag adapter, compiled as C++17 (ROS1 message headers are not C++20).
+// ROS1 bag writer, compiled as C++17 (ROS1 message headers are not C++20).
+// Reading is ROS-free and checked: bag_file.hpp, bag_reader.cpp.
 #include "munes/io/bag.hpp"
 
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Path.h>
 #include <rosbag/bag.h>
-#include <rosbag/view.h>
 #include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/PointField.h>
@@ -40,53 +40,7 @@ ros::Time to_ros(double stamp) {
   return ros::Time(s, nsec);
 }
 
-std::string bag_error(const std::string& path, const std::exception& e) {
-  std::string what = e.what();
-  for (char& c : what)
-    if (c == '\n') c = ' ';
-  return "cannot read bag '" + path + "': " + what;
-}
-
-void check_readable(const std::string& path) { check_input_file(path, "bag '" + path + "'"); }
-
 }  // namespace
-
-// ------------------------------------------------------------------ info
-
-BagInfo read_bag_info(const std::string& path) {
-  check_readable(path);
-  BagInfo info;
-  info.path = path;
-  info.size_bytes = fs::file_size(path);
-  try {
-    rosbag::Bag bag;
-    bag.open(path, rosbag::bagmode::Read);
-    rosbag::View view(bag);
-    std::map<std::string, BagTopicInfo> topics;
-    for (const rosbag::ConnectionInfo* c : view.getConnections()) {
-      auto& t = topics[c->topic];
-      t.topic = c->topic;
-      t.type = c->datatype;
-    }
-    bool first = true;
-    for (const rosbag::MessageInstance& m : view) {
-      const double stamp = m.getTime().toSec();
-      auto& t = topics[m.getTopic()];
-      if (t.count == 0) t.first_stamp = stamp;
-      t.last_stamp = stamp;
-      ++t.count;
-      ++info.messages;
-      if (first) info.start = stamp;
-      first = false;
-      info.end = std::max(info.end, stamp);
-    }
-    for (auto& [name, t] : topics) info.topics.push_back(t);
-    bag.close();
-  } catch (const std::exception& e) {
-    throw InputError(bag_error(path, e));
-  }
-  return info;
-}
 
 // ------------------------------------------------------------------ writer
 
@@ -99,12 +53,17 @@ struct BagWriter::Impl {
   std::uint32_t pressure_seq = 0;
 };
 
-BagWriter::BagWriter(const std::string& path) : impl_(std::make_unique<Impl>()) {
+BagWriter::BagWriter(const std::string& path, BagCompression compression)
+    : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
   impl_->part = path + ".part";
   check_output_file(path, {}, "bag");
   try {
     impl_->bag.open(impl_->part, rosbag::bagmode::Write);
+    impl_->bag.setCompression(compression == BagCompression::Bz2 ? rosbag::compression::BZ2
+                              : compression == BagCompression::Lz4
+                                  ? rosbag::compression::LZ4
+                                  : rosbag::compression::Uncompressed);
   } catch (const std::exception& e) {
     throw InputError("cannot write bag '" + path + "': " + e.what());
   }
@@ -313,96 +272,6 @@ void BagWriter::close() {
   std::error_code ec;
   fs::rename(impl_->part, impl_->path, ec);
   if (ec) throw InputError("cannot write bag '" + impl_->path + "': " + ec.message());
-}
-
-// ------------------------------------------------------------------ reader
-
-namespace {
-
-// A message's bytes as the bag stores them, for the ROS-free, bounds-checked
-// parsers (point_cloud2.hpp): rosbag's deserialiser trusts the lengths it
-// reads and crashed on damaged bytes. A length beyond the file is damage.
-bool serialized(const rosbag::MessageInstance& m, const char* type, std::uintmax_t file_size,
-                std::vector<std::uint8_t>& out) {
-  if (m.getDataType() != type) return false;  // another type on the topic
-  try {
-    const std::uint32_t n = m.size();
-    if (n > file_size) return false;
-    out.resize(n);
-    ros::serialization::OStream stream(out.data(), n);
-    m.write(stream);
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-}  // namespace
-
-BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
-                       const std::function<void(const Scan&)>& on_scan,
-                       const std::function<void(const PressureSample&)>& on_pressure) {
-  check_readable(path);
-  BagReadReport report;
-  bool warned_ring = false, warned_time = false;
-  try {
-    rosbag::Bag bag;
-    bag.open(path, rosbag::bagmode::Read);
-    std::vector<std::string> topics;
-    if (on_scan) topics.push_back(options.scan_topic);
-    if (on_pressure) topics.push_back(options.pressure_topic);
-    rosbag::View view(bag, rosbag::TopicQuery(topics));
-    const std::uintmax_t file_size = fs::file_size(path);
-    std::vector<std::uint8_t> raw;
-    Scan scan;
-    for (const rosbag::MessageInstance& m : view) {
-      if (on_scan && m.getTopic() == options.scan_topic) {
-        // A message that does not deserialise (another type on the topic,
-        // damaged bytes) is skipped and counted; the rest is still read.
-        PointCloud2View view;
-        std::string why;
-        if (!serialized(m, "sensor_msgs/PointCloud2", file_size, raw) ||
-            !parse_point_cloud2(raw.data(), raw.size(), view, why)) {
-          ++report.skipped_messages;
-          continue;
-        }
-        const PointCloud2Decode decoded = decode_point_cloud2(view, scan);
-        const bool no_ring = decoded.missing_ring, no_time = decoded.missing_time;
-        if (!decoded.ok) {
-          ++report.skipped_messages;
-          report.warnings.push_back("skipped a scan at " + std::to_string(m.getTime().toSec()) +
-                                    ": " + decoded.reason);
-          continue;
-        }
-        if (no_ring && !warned_ring) {
-          report.warnings.push_back(options.scan_topic + " has no ring field");
-          warned_ring = true;
-        }
-        if (no_time && !warned_time) {
-          report.warnings.push_back(options.scan_topic + " has no per-point time field");
-          warned_time = true;
-        }
-        ++report.scans;
-        on_scan(scan);
-      } else if (on_pressure && m.getTopic() == options.pressure_topic) {
-        PressureSample s;
-        std::string why;
-        if (!serialized(m, "sensor_msgs/FluidPressure", file_size, raw) ||
-            !parse_fluid_pressure(raw.data(), raw.size(), s, why)) {
-          ++report.skipped_messages;
-          continue;
-        }
-        ++report.pressure_samples;
-        on_pressure(s);
-      }
-    }
-    bag.close();
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError(bag_error(path, e));
-  }
-  return report;
 }
 
 }  // namespace munes::io

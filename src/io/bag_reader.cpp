@@ -1,0 +1,94 @@
+// Reading a ROS1 bag's scans and pressure through our checked reader of
+// the bag format (bag_file.hpp); rosbag_storage only writes.
+#include <map>
+
+#include "munes/io/bag.hpp"
+#include "munes/io/bag_file.hpp"
+#include "munes/io/point_cloud2.hpp"
+
+namespace munes::io {
+namespace {
+
+BagFile open_bag(const std::string& path) {
+  return BagFile(open_file_source(path), "bag '" + path + "'");
+}
+
+}  // namespace
+
+BagInfo read_bag_info(const std::string& path) {
+  BagFile bag = open_bag(path);
+  BagInfo info;
+  info.path = path;
+  info.size_bytes = open_file_source(path)->size();
+  std::map<std::string, BagTopicInfo> topics;
+  bool first = true;
+  for (const BagConnection& c : bag.connections()) {
+    BagTopicInfo& t = topics[c.topic];
+    t.topic = c.topic;
+    if (t.type.empty()) t.type = c.type;
+    const BagFile::TopicCount n = bag.count(c.id);
+    if (n.count == 0) continue;
+    t.first_stamp = t.count ? std::min(t.first_stamp, n.first_s) : n.first_s;
+    t.last_stamp = t.count ? std::max(t.last_stamp, n.last_s) : n.last_s;
+    t.count += n.count;
+    info.messages += n.count;
+    info.start = first ? n.first_s : std::min(info.start, n.first_s);
+    info.end = first ? n.last_s : std::max(info.end, n.last_s);
+    first = false;
+  }
+  for (auto& [name, t] : topics) info.topics.push_back(t);
+  info.damage = bag.damage().summary();
+  return info;
+}
+
+BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
+                       const std::function<void(const Scan&)>& on_scan,
+                       const std::function<void(const PressureSample&)>& on_pressure) {
+  BagFile bag = open_bag(path);
+  BagReadReport report;
+  bool warned_ring = false, warned_time = false;
+  Scan scan;
+  const auto want = [&](const BagConnection& c) {
+    return (on_scan && c.topic == options.scan_topic) ||
+           (on_pressure && c.topic == options.pressure_topic);
+  };
+  // A message that does not decode (another type on the topic, damaged
+  // bytes) is skipped and counted; the rest is still read.
+  const auto skip = [&](double t, const std::string& why) {
+    if (report.skipped_messages++ == 0)
+      report.warnings.push_back("skipped a message at " + std::to_string(t) + " s: " + why);
+  };
+  bag.read(want, [&](const BagMessage& m) {
+    std::string why;
+    if (m.connection->topic == options.scan_topic && on_scan) {
+      PointCloud2View view;
+      if (m.connection->type != "sensor_msgs/PointCloud2")
+        return skip(m.time_s, "type " + m.connection->type + ", not sensor_msgs/PointCloud2");
+      if (!parse_point_cloud2(m.data, m.size, view, why)) return skip(m.time_s, why);
+      const PointCloud2Decode decoded = decode_point_cloud2(view, scan);
+      if (!decoded.ok) return skip(m.time_s, decoded.reason);
+      if (decoded.missing_ring && !warned_ring) {
+        report.warnings.push_back(options.scan_topic + " has no ring field");
+        warned_ring = true;
+      }
+      if (decoded.missing_time && !warned_time) {
+        report.warnings.push_back(options.scan_topic + " has no per-point time field");
+        warned_time = true;
+      }
+      ++report.scans;
+      on_scan(scan);
+    } else if (on_pressure) {
+      PressureSample s;
+      if (m.connection->type != "sensor_msgs/FluidPressure")
+        return skip(m.time_s, "type " + m.connection->type + ", not sensor_msgs/FluidPressure");
+      if (!parse_fluid_pressure(m.data, m.size, s, why)) return skip(m.time_s, why);
+      ++report.pressure_samples;
+      on_pressure(s);
+    }
+  });
+  if (const std::string d = bag.damage().summary(); !d.empty()) report.warnings.push_back(d);
+  report.skipped_messages += bag.damage().skipped_records;
+  return report;
+}
+
+}  // namespace munes::io
