@@ -39,7 +39,10 @@ nlohmann::json sample_report_json(const SampleReport& s) {
           {"out_of_range", s.out_of_range},
           {"spikes", s.spikes},
           {"time_not_increasing", s.time_not_increasing},
-          {"time_outliers", s.time_outliers}};
+          {"time_outliers", s.time_outliers},
+          {"stuck", s.stuck},
+          {"clock_jumps", s.clock_jumps},
+          {"events", s.events}};
 }
 
 nlohmann::json result_json(const BaroResult& r) {

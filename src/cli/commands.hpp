@@ -31,7 +31,8 @@ struct SimulateOptions {
   double baro_noise_pa = 2.5;
   double range_noise_m = 0.03;
   std::vector<double> mount{0, 0, 0.75, 0, 0, 0};  ///< x y z [m] roll pitch yaw [deg]
-  std::string map_out;  ///< also write a map folder built at the true poses
+  std::string map_out;              ///< also write a map folder built at the true poses
+  std::vector<std::string> faults;  ///< sensor faults (sim/faults.hpp), as --fault gives them
   bool quiet = false;
 };
 int run_simulate(const SimulateOptions& o);
@@ -167,7 +168,8 @@ struct MapOptions {
   std::string out_bag;  ///< also the result as a ROS1 bag (io/result_bag.hpp)
   int start_floor = 0;  ///< label of the floor the recording starts on
   std::vector<double>
-      initial_pose;  ///< x y z [m] roll pitch yaw [deg] of the first scan; empty: origin
+      initial_pose;       ///< x y z [m] roll pitch yaw [deg] of the first scan; empty: origin
+  std::string truth_dir;  ///< a simulated recording's folder: print the map against its truth
   bool quiet = false;
   config::Parameters params;
 };

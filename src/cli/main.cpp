@@ -96,6 +96,11 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   simulate->add_option("--map-out", sim.map_out,
                        "also write a map folder (map.pcd, ground.pcd, ...) built at the true poses");
+  simulate->add_option("--fault", sim.faults,
+                       "a sensor fault (repeatable), times in s from the start: baro-none, "
+                       "baro-dropout:T0:T1, baro-stuck:T0:T1, baro-front:HPA_PER_H, "
+                       "baro-clock-jump:T:STEP, scan-gap:T0:T1, lidar-fov:DEG, "
+                       "scan-clock-jump:T:STEP");
   simulate->add_flag("-q,--quiet", sim.quiet, "print nothing");
   simulate->callback([&] { code = run_simulate(sim); });
 
@@ -320,6 +325,9 @@ int main(int argc, char** argv) {
                       "the first scan's sensor pose in the map frame: x,y,z [m],roll,pitch,yaw [deg]")
       ->expected(6)
       ->delimiter(',');
+  map_cmd->add_option("--truth", map.truth_dir,
+                      "a simulated recording's folder (munes simulate --out): print the map "
+                      "against its ground truth (floors, transitions, ATE)");
   map_cmd->add_flag("-q,--quiet", map.quiet, "print only warnings and errors");
   add_config(map_cmd);
   map_cmd->callback([&] { code = run_map(map); });

@@ -14,6 +14,7 @@
 #include "mount.hpp"
 #include "munes/core/error.hpp"
 #include "munes/core/stamp_outliers.hpp"
+#include "munes/eval/map_folder_evaluation.hpp"
 #include "munes/io/atomic_file.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/map_folder.hpp"
@@ -170,8 +171,37 @@ MappedRecording map_recording(const MapOptions& o, const mapping::MappingConfig&
   return out;
 }
 
+namespace {
+namespace fs = std::filesystem;
+
+// The map against a simulated recording's truth (`--truth`), as `munes demo` prints it.
+void print_evaluation(const io::MapFolder& map, const std::string& truth_dir) {
+  const eval::MapFolderEvaluation ev = eval::evaluate_map_folder(map, truth_dir);
+  std::printf("floors (altitude above the start floor, mapped | true):\n");
+  for (const eval::FloorCheck& f : ev.floors) {
+    if (f.found)
+      std::printf("  floor %d: %+7.3f m | %+7.3f m\n", f.index, f.mapped_altitude_m,
+                  f.true_altitude_m);
+    else
+      std::printf("  floor %d:  missed   | %+7.3f m\n", f.index, f.true_altitude_m);
+  }
+  std::printf("transitions (mapped kind | true kind):\n");
+  for (const eval::TransitionCheck& t : ev.transitions)
+    std::printf("  floor %d -> %d: %-8s | %s\n", t.from_floor, t.to_floor,
+                t.mapped_kind.empty() ? "missed" : t.mapped_kind.c_str(), t.true_kind.c_str());
+  std::printf("transitions mapped: %zu\n", map.transitions.size());
+  std::printf("trajectory: ATE %.3f m RMSE over %zu poses, RPE %.2f %% over 10 m\n",
+              ev.trajectory.ate.rmse_m, ev.trajectory.ate.pairs,
+              ev.trajectory.rpe.translation_percent);
+  std::printf("floor altitudes: largest error %.3f m\n", ev.max_floor_altitude_error_m);
+}
+
+}  // namespace
+
 int run_map(const MapOptions& o) {
   check_output_folder(o);
+  if (!o.truth_dir.empty() && !fs::is_regular_file(fs::path(o.truth_dir) / "segments.json"))
+    throw InputError("--truth '" + o.truth_dir + "' has no segments.json (munes simulate --out)");
   MappedRecording run = map_recording(o, mapping_config(o));
   io::write_map_folder(o.out, run.result.folder);
   if (!o.out_bag.empty()) io::write_result_bag(o.out_bag, run.result.folder);
@@ -188,6 +218,7 @@ int run_map(const MapOptions& o) {
                   f.altitude_m, f.keyframes, f.tilt_deg);
     if (!o.out_bag.empty()) std::printf("  result bag: %s\n", o.out_bag.c_str());
   }
+  if (!o.truth_dir.empty()) print_evaluation(run.result.folder, o.truth_dir);
   return run.interrupted ? 130 : kOk;
 }
 

@@ -45,6 +45,7 @@ sim::SimulationConfig to_config(const SimulateOptions& o) {
   c.barometer.white_sigma_pa = o.baro_noise_pa;
   c.barometer.clean = o.clean;
   c.mount = mount_from_option(o.mount);
+  c.faults = sim::parse_faults(o.faults);
   return c;
 }
 
@@ -63,12 +64,17 @@ SimulationSummary simulate_to_folder(const SimulateOptions& o) {
   std::optional<sim::TrueMapBuilder> map;
   if (!o.map_out.empty()) map.emplace(spec, cfg);
   sink.on_motion = [&](const sim::Motion& m) { motion = &m; };
-  sink.on_scan = [&](const Scan& s) {
-    bag.write_scan("/velodyne_points", s);
+  // A scan is recorded when it arrives; its header keeps the sensor's stamp.
+  sink.on_scan_received = [&](const Scan& s, double received) {
+    bag.write_scan("/velodyne_points", s, received);
     if (map)
-      map->add(s, [&](double t) { return sim::sensor_pose(*motion, cfg.mount, t - cfg.epoch); });
+      map->add(s, [&](double t) {
+        return sim::sensor_pose(*motion, cfg.mount, t - (s.stamp - received) - cfg.epoch);
+      });
   };
-  sink.on_pressure = [&](const PressureSample& p) { bag.write_pressure("/pressure", p); };
+  sink.on_pressure_received = [&](const PressureSample& p, double received) {
+    bag.write_pressure("/pressure", p, received);
+  };
   Progress progress("simulate: scans", o.quiet);
   sink.on_progress = [&](std::size_t done, std::size_t all) { progress.update(done, all); };
   const sim::SimulationResult r = sim::simulate(spec, cfg, sink);
@@ -108,6 +114,11 @@ void print_summary(const SimulateOptions& o, const SimulationSummary& s) {
   std::printf("transitions:      %d by stairs, %d by elevator\n",
               s.transitions.count("stairs") ? s.transitions.at("stairs") : 0,
               s.transitions.count("elevator") ? s.transitions.at("elevator") : 0);
+  if (!o.faults.empty()) {
+    std::string faults;
+    for (const std::string& f : o.faults) faults += (faults.empty() ? "" : ", ") + f;
+    std::printf("sensor faults:    %s\n", faults.c_str());
+  }
   std::printf("output:           %s/{run.bag, groundtruth.tum, segments.json, building.yaml}\n",
               o.out.c_str());
   std::printf("simulated in:     %.1f s\n", s.seconds);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "munes/core/error.hpp"
@@ -167,8 +168,59 @@ Mapper::Mapper(MappingConfig config, std::function<void(const std::string&)> war
       odometry_(with_keyframes(config_.odometry), warn_),
       cues_(config_.scan_cues) {}
 
-void Mapper::add_scan(const Scan& scan) {
+double Mapper::arrive(StreamClock& own, StreamClock& other, double stamp, const char* sensor) {
+  const double tol = config_.baro.validation.clock_step_min_s;
+  double c = stamp + own.offset;
+  if (!std::isfinite(c)) return c;
+  ++other.other_since;
+  if (std::isfinite(own.last)) {
+    const double step = c - own.last;
+    // Back from the one before too: not the return from a single stamp ahead.
+    const bool back = step < -tol && !(c >= own.before_last);
+    // Forward while the other stream, arriving in between, stayed where it was.
+    const bool ahead = step > tol && own.other_since > 0 && std::isfinite(other.last) &&
+                       std::isfinite(own.other_then) && other.last - own.other_then < tol &&
+                       c - other.last > tol;
+    if (back || ahead) {
+      const double shift = own.last + own.pace - c;
+      own.offset += shift;
+      c += shift;
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "the %s clock stepped %s %.2f s after its stamp %.2f: its later stamps "
+                    "were moved %s to follow on",
+                    sensor, back ? "back" : "forward", std::abs(shift), own.last,
+                    back ? "forward" : "back");
+      clock_events_.push_back(buf);
+    } else if (step > 0 && step < tol) {
+      own.pace = step;
+    }
+  }
+  own.before_last = own.last;
+  own.last = c;
+  own.other_then = other.last;
+  own.other_since = 0;
+  return c;
+}
+
+void Mapper::add_scan(const Scan& input) {
   const auto t0 = Clock::now();
+  const double stamp = arrive(scan_clock_, pressure_clock_, input.stamp, "LiDAR's");
+  Scan moved;
+  if (stamp != input.stamp) {
+    moved = input;
+    moved.stamp = stamp;
+  }
+  const Scan& scan = stamp != input.stamp ? moved : input;
+  if (!scan.points.empty()) {
+    std::uint64_t seen = 0;  // bit k: a return in [10k, 10k + 10) deg
+    for (std::size_t i = 0; i < scan.points.size(); i += 7) {
+      const PointXYZIRT& p = scan.points[i];
+      const double deg = std::atan2(p.y, p.x) * 180 / M_PI + 180;
+      if (std::isfinite(deg)) seen |= 1ull << std::clamp(static_cast<int>(deg / 10), 0, 35);
+    }
+    azimuth_sectors_.push_back(__builtin_popcountll(seen));
+  }
   cues_.add(scan);
   const odometry::OdometryStep step = odometry_.process(scan);
   if (step.frame_levelled) {
@@ -205,7 +257,11 @@ void Mapper::add_scan(const Scan& scan) {
   odometry_s_ += seconds_since(t0);
 }
 
-void Mapper::add_pressure(const PressureSample& sample) { pressure_.push_back(sample); }
+void Mapper::add_pressure(const PressureSample& input) {
+  PressureSample sample = input;
+  sample.stamp = arrive(pressure_clock_, scan_clock_, input.stamp, "barometer's");
+  pressure_.push_back(sample);
+}
 
 MapResult Mapper::finish(bool use_pressure,
                          const std::optional<Eigen::Isometry3d>& first_pose) const {
@@ -229,6 +285,16 @@ MapResult Mapper::finish(bool use_pressure,
   if (sum.pressure_gaps > 0)
     sum.warnings.push_back(std::to_string(sum.pressure_gaps) +
                            " gaps in the pressure stream were bridged");
+  sum.warnings.insert(sum.warnings.end(), clock_events_.begin(), clock_events_.end());
+  if (!azimuth_sectors_.empty()) {
+    std::vector<int> sectors = azimuth_sectors_;
+    std::nth_element(sectors.begin(), sectors.begin() + sectors.size() / 2, sectors.end());
+    const int coverage = 10 * sectors[sectors.size() / 2];
+    if (coverage < config_.min_azimuth_coverage_deg)
+      sum.warnings.push_back("the scans' returns cover only " + std::to_string(coverage) +
+                             " deg of azimuth (the median scan): the LiDAR is blocked to a "
+                             "sector, so the odometry and the map may be off");
+  }
 
   // Floors and transitions.
   std::vector<baro::AltitudeSample> altitudes;
@@ -237,8 +303,9 @@ MapResult Mapper::finish(bool use_pressure,
     options.scan_cues = cues_.cues();
     options.scan_cue_config = config_.scan_cues;
     baro::BaroResult baro = baro::process_pressure(pressure_, options);
-    if (baro.samples.rejected() > 0)
+    if (baro.samples.rejected() > 0 || baro.samples.clock_jumps > 0)
       sum.warnings.push_back("pressure samples: " + baro.samples.summary());
+    sum.warnings.insert(sum.warnings.end(), baro.samples.events.begin(), baro.samples.events.end());
     out.track = std::move(baro.track);
     altitudes = std::move(baro.altitudes);
     remeasure_transitions(out.track, scans_, altitudes, config_.baro.tracker, config_.levels);

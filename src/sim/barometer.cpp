@@ -34,7 +34,8 @@ std::vector<PressureSample> simulate_barometer(const BarometerConfig& c, const B
     const double t = t0 + k * dt;
     if (t > t1 + 1e-9) break;
     const double z = in.altitude_at(t);
-    double p = baro::pressure_from_altitude(z, c.reference_pa);
+    double p =
+        baro::pressure_from_altitude(z, c.reference_pa) + c.front_pa_per_hour / 3600.0 * (t - t0);
     if (!c.clean) {
       const double rel = t - t0;
       p += trend * rel + wander_amp * (std::sin(2 * M_PI * rel / wander_period + wander_phase) -

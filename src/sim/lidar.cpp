@@ -58,6 +58,9 @@ Scan simulate_vlp16_scan(const RayCaster& caster, const Vlp16Config& c, double t
         for (int l = 0; l < 16; ++l) {
           const double t = vlp16_firing_time(c, s, l);
           const double az = vlp16_azimuth(c, t);
+          if (c.fov_deg < 360 &&
+              std::abs(std::remainder(az, 2 * M_PI)) > 0.5 * c.fov_deg * M_PI / 180)
+            continue;
           const Eigen::Vector3d d_local{cos_el[l] * std::cos(az), cos_el[l] * std::sin(az),
                                         sin_el[l]};
           const Eigen::Vector3d d = T.linear() * d_local;

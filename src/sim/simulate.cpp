@@ -32,6 +32,22 @@ BarometerInput barometer_input(const BuildingSpec& spec, const BuildingGeometry&
   return in;
 }
 
+std::vector<PressureSample> barometer_stream(const BuildingSpec& spec, const BuildingGeometry& geo,
+                                             const Motion& m, const SimulationConfig& cfg,
+                                             std::vector<double>* arrival) {
+  BarometerConfig baro = cfg.barometer;
+  baro.front_pa_per_hour += 100.0 * cfg.faults.baro_front_hpa_per_hour;
+  std::vector<PressureSample> out = apply_barometer_faults(
+      cfg.faults, simulate_barometer(baro, barometer_input(spec, geo, m, cfg.mount), 0.0,
+                                     m.duration, cfg.seed));
+  if (arrival) arrival->clear();
+  for (PressureSample& s : out) {
+    if (arrival) arrival->push_back(s.stamp);
+    s.stamp += clock_offset(cfg.faults.baro_clock_jumps, s.stamp);
+  }
+  return out;
+}
+
 SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& cfg,
                           const SimulationSink& sink) {
   const BuildingGeometry geo = build_geometry(spec);
@@ -57,20 +73,26 @@ SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& cfg,
   }
 
   // Pressure for the whole run (cheap), merged into the scan stream by time.
-  const BarometerInput bin = barometer_input(spec, geo, m, cfg.mount);
-  std::vector<PressureSample> pressure =
-      simulate_barometer(cfg.barometer, bin, 0.0, m.duration, cfg.seed);
+  // Faults (sim/faults.hpp): samples in the order they arrive, by true time.
+  std::vector<double> arrival;
+  const std::vector<PressureSample> pressure = barometer_stream(spec, geo, m, cfg, &arrival);
   res.pressure_samples = pressure.size();
 
   RayCaster caster(geo.solids);
+  Vlp16Config lidar = cfg.lidar;
+  lidar.fov_deg = std::min(lidar.fov_deg, cfg.faults.lidar_fov_deg);
   const double period = 1.0 / cfg.lidar.rate_hz;
   const auto n_scans = static_cast<std::size_t>(std::floor(m.duration / period));
   size_t next_pressure = 0;
   auto flush_pressure = [&](double until) {
-    while (next_pressure < pressure.size() && pressure[next_pressure].stamp < until) {
+    while (next_pressure < pressure.size() && arrival[next_pressure] < until) {
+      const double received = cfg.epoch + arrival[next_pressure];
       PressureSample s = pressure[next_pressure++];
       s.stamp += cfg.epoch;
-      if (sink.on_pressure) sink.on_pressure(s);
+      if (sink.on_pressure_received)
+        sink.on_pressure_received(s, received);
+      else if (sink.on_pressure)
+        sink.on_pressure(s);
     }
   };
   const PoseAt pose_at = [&](double t) { return sensor_pose(m, cfg.mount, t); };
@@ -80,14 +102,21 @@ SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& cfg,
   for (size_t k = 0; k < n_scans; ++k) {
     const double t0 = k * period;
     flush_pressure(t0);
+    if (scan_lost(cfg.faults, t0)) {
+      if (sink.on_progress) sink.on_progress(k + 1, n_scans);
+      continue;
+    }
     ScanStats stats;
-    Scan scan = simulate_vlp16_scan(caster, cfg.lidar, t0, pose_at, dynamic_at,
+    Scan scan = simulate_vlp16_scan(caster, lidar, t0, pose_at, dynamic_at,
                                     cfg.seed * 1000003ull + k, &stats);
-    scan.stamp = cfg.epoch + t0;
+    scan.stamp = cfg.epoch + t0 + clock_offset(cfg.faults.scan_clock_jumps, t0);
     res.scans++;
     res.points += scan.points.size();
     res.beams += stats.beams;
-    if (sink.on_scan) sink.on_scan(scan);
+    if (sink.on_scan_received)
+      sink.on_scan_received(scan, cfg.epoch + t0);
+    else if (sink.on_scan)
+      sink.on_scan(scan);
     if (sink.on_progress) sink.on_progress(k + 1, n_scans);
   }
   flush_pressure(m.duration + 1);
@@ -105,6 +134,7 @@ std::string segments_json(const BuildingSpec& spec, const SimulationConfig& cfg,
   j["duration_s"] = res.motion.duration;
   j["floor_height_m"] = spec.floor_height;
   j["sensor_height_m"] = cfg.mount.translation().z();
+  j["faults"] = cfg.faults.specs;
   j["segments"] = json::array();
   for (const MotionSegment& s : res.motion.segments) {
     json o;

@@ -17,6 +17,21 @@ struct SampleValidationParams {
   /// (72 Pa/s is about 6 m/s). Catches stale first samples and 50 hPa jumps.
   double spike_floor_pa = 30.0;
   double spike_rate_pa_per_s = 72.0;
+  /// A run of one exact reading lasting at least this long can be a stuck sensor [s].
+  double stuck_min_s = 5.0;
+  /// Such a run is stuck when chance gives it with less than this probability. A live
+  /// barometer's reading changes: its noise and the air's wander move it by a few Pa
+  /// over seconds. When a share q of all neighbouring pairs of a stream read exactly
+  /// the same (white noise of 2.5 Pa at 1 Pa resolution: about 1 in 9), a run of n
+  /// equal pairs happens by chance with probability q^n. The run's first sample is
+  /// kept; a stream that never changes at all gives nothing to compare with.
+  double stuck_chance = 1e-9;
+  /// A stamp that goes back by more than this, while the samples after it
+  /// follow it at the stream's own pace and never return to the old
+  /// timeline, is the sensor's clock set back, not samples from the past:
+  /// the stream from there is moved forward to follow on [s]. (A step
+  /// forward leaves a gap that a stream alone cannot tell from a dropout.)
+  double clock_step_min_s = 1.0;
 };
 
 /// What happened to the samples of one recording.
@@ -32,9 +47,15 @@ struct SampleReport {
   /// Stamp ahead of the samples after it (a corrupt stamp): that sample
   /// alone is dropped, not every later one.
   std::uint64_t time_outliers = 0;
+  /// Repeating a stuck sensor's reading (stuck_min_s).
+  std::uint64_t stuck = 0;
+  /// Steps back of the sensor's clock, undone (clock_step_min_s); not rejections.
+  std::uint64_t clock_jumps = 0;
+  /// One line per stuck run and per clock step, with its time and size.
+  std::vector<std::string> events;
   std::uint64_t rejected() const {
     return missing + not_finite + non_positive + out_of_range + spikes + time_not_increasing +
-           time_outliers;
+           time_outliers + stuck;
   }
   /// One line such as "93 read, 92 accepted, 1 spike".
   std::string summary() const;

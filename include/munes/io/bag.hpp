@@ -74,6 +74,9 @@ class BagWriter {
   /// sensor_msgs/FluidPressure, fluid_pressure in Pa.
   void write_pressure(const std::string& topic, const PressureSample& sample,
                       const std::string& frame_id = "barometer");
+  /// The same received at `receive_stamp` (see write_scan).
+  void write_pressure(const std::string& topic, const PressureSample& sample,
+                      double receive_stamp);
   /// nav_msgs/Path of the given poses (frame `map`), stamped `stamp`.
   /// `latched`: the connection is marked latched, as a latched publisher's
   /// is, so `rosbag play` hands it to subscribers that join late (RViz).

@@ -6,6 +6,7 @@
 // (io::MapFolder) with floors, elevators and stairs. ROS-free: the caller
 // feeds scans and pressure samples from a bag or from the simulator.
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -97,6 +98,10 @@ struct MappingConfig {
   FloorLevelParams levels;
   /// Loops among keyframes of one floor (loop_closure.hpp).
   LoopClosureConfig loops;
+  /// Scans whose returns cover less azimuth than this (the median scan's) are
+  /// from a LiDAR blocked to a sector: a warning says the odometry may be off.
+  /// A VLP-16 indoors returns all round [deg].
+  double min_azimuth_coverage_deg = 270;
   /// Two rides whose cars' centres are this close are one elevator [m].
   double same_shaft_m = 0.75;
   /// Height of the shaft column drawn above the highest floor served [m].
@@ -126,6 +131,12 @@ struct MapResult {
   MappingSummary summary;
 };
 
+/// Clocks: a stream's stamp that steps back by more than
+/// baro.validation.clock_step_min_s, or forward by that much while the
+/// other stream's stamps arriving with it go on as before, is that sensor's
+/// clock stepped, not time passing: the stream from there is moved to follow
+/// on (a warning says so). A gap of one stream while the other goes on with
+/// it (a dropout), or of both (the recorder), is time passing.
 class Mapper {
  public:
   /// `warn` receives one line per problem kind, as the odometry's.
@@ -146,8 +157,26 @@ class Mapper {
   MapResult finish(bool use_pressure, const std::optional<Eigen::Isometry3d>& first_pose) const;
 
  private:
+  // A stream's clock as its stamps arrive, checked against the other
+  // stream's (Mapper::add_scan): the offset undoing its steps so far.
+  struct StreamClock {
+    double offset = 0;
+    double last = std::numeric_limits<double>::quiet_NaN();  ///< corrected stamp
+    double before_last = std::numeric_limits<double>::quiet_NaN();
+    double pace = 0;  ///< the last interval that was no step [s]
+    /// The other stream's newest corrected stamp when `last` arrived, and
+    /// how many of its items have arrived since.
+    double other_then = std::numeric_limits<double>::quiet_NaN();
+    std::size_t other_since = 0;
+  };
+  double arrive(StreamClock& own, StreamClock& other, double stamp, const char* sensor);
+
   MappingConfig config_;
   std::function<void(const std::string&)> warn_;
+  StreamClock scan_clock_, pressure_clock_;
+  std::vector<std::string> clock_events_;
+  /// Per scan with returns: how many of 36 azimuth sectors of 10 deg have any.
+  std::vector<int> azimuth_sectors_;
   odometry::LidarOdometry odometry_;
   transit::ScanCueTracker cues_;
   std::vector<ScanRecord> scans_;

@@ -23,6 +23,9 @@ struct BarometerConfig {
   double door_transient_pa = 8.0;           ///< amplitude of door pulses
   double door_transient_tau_s = 1.5;
   double zone_time_constant_s = 1.0;  ///< how fast offsets settle
+  /// A weather front: a pressure ramp of this rate on top of the trend, with
+  /// its sign (+ rising), also when `clean` (a fault, sim/faults.hpp).
+  double front_pa_per_hour = 0.0;
 };
 
 /// Where the sensor is, for zone effects: 0 outside, 1 stairwell, 2 car.

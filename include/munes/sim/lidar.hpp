@@ -19,6 +19,9 @@ struct Vlp16Config {
   double max_range = 100.0;         ///< [m]
   double range_noise_sigma = 0.03;  ///< [m], datasheet +-3 cm
   double dropout = 0.0;             ///< probability a return is lost anyway
+  /// Field of view [deg] centred on the sensor's +x: a LiDAR blocked by the
+  /// robot's own body or a cover sees only this sector (360: all round).
+  double fov_deg = 360.0;
 };
 
 /// Elevation [deg] of each laser in firing order (laser id 0..15).

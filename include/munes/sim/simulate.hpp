@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "munes/sim/barometer.hpp"
+#include "munes/sim/faults.hpp"
 #include "munes/sim/lidar.hpp"
 #include "munes/sim/scenario.hpp"
 
@@ -25,13 +26,21 @@ struct SimulationConfig {
   Eigen::Isometry3d mount = Eigen::Translation3d(0, 0, 0.75) * Eigen::Isometry3d::Identity();
   double epoch = 1700000000.0;  ///< added to all stamps, as in a real bag [s]
   double ground_truth_rate_hz = 200;
+  SensorFaults faults;  ///< none by default
 };
 
 struct SimulationSink {
   /// Called once, after the route is planned and before the first scan.
   std::function<void(const Motion&)> on_motion;
   std::function<void(const Scan&)> on_scan;
+  /// The same with the time the scan arrives (absolute), which a clock jump
+  /// (faults.scan_clock_jumps) sets apart from its header stamp; called
+  /// instead of on_scan when set.
+  std::function<void(const Scan&, double)> on_scan_received;
   std::function<void(const PressureSample&)> on_pressure;
+  /// The same with the time the sample arrives (faults.baro_clock_jumps);
+  /// called instead of on_pressure when set.
+  std::function<void(const PressureSample&, double)> on_pressure_received;
   /// Called after every scan with (scans done, scans in all).
   std::function<void(std::size_t, std::size_t)> on_progress;
 };
@@ -47,6 +56,14 @@ struct SimulationResult {
   std::vector<int> floors_visited;  ///< in order of visits
 };
 
+/// The run's pressure samples as its barometer gives them (config.faults
+/// applied), in the order they arrive: stamps relative to the start, clock
+/// jumps included; `arrival` (when given) gets each one's true time.
+std::vector<PressureSample> barometer_stream(const BuildingSpec& spec,
+                                             const BuildingGeometry& geometry, const Motion& motion,
+                                             const SimulationConfig& config,
+                                             std::vector<double>* arrival = nullptr);
+
 /// Pose of the sensor in the building frame at relative time t.
 Eigen::Isometry3d sensor_pose(const Motion& motion, const Eigen::Isometry3d& mount, double t);
 
@@ -59,7 +76,8 @@ SimulationResult simulate(const BuildingSpec& spec, const SimulationConfig& conf
                           const SimulationSink& sink);
 
 /// segments.json: floor plateaus with their true altitude, stairs and
-/// elevator transitions with from and to floor; absolute stamps.
+/// elevator transitions with from and to floor; absolute stamps; the sensor
+/// faults simulated (`faults`, as given to --fault).
 std::string segments_json(const BuildingSpec& spec, const SimulationConfig& config,
                           const SimulationResult& result);
 

@@ -165,15 +165,29 @@ void BagWriter::write_scan(const std::string& topic, const Scan& scan, double re
   impl_->bag.write(topic, to_ros(receive_stamp), msg);
 }
 
-void BagWriter::write_pressure(const std::string& topic, const PressureSample& sample,
-                               const std::string& frame_id) {
+namespace {
+sensor_msgs::FluidPressure pressure_message(const PressureSample& sample, const std::string& frame,
+                                            std::uint32_t seq) {
   sensor_msgs::FluidPressure msg;
   msg.header.stamp = to_ros(sample.stamp);
-  msg.header.frame_id = frame_id;
-  msg.header.seq = impl_->pressure_seq++;
+  msg.header.frame_id = frame;
+  msg.header.seq = seq;
   msg.fluid_pressure = sample.pressure_pa;
   msg.variance = sample.variance;
+  return msg;
+}
+}  // namespace
+
+void BagWriter::write_pressure(const std::string& topic, const PressureSample& sample,
+                               const std::string& frame_id) {
+  const auto msg = pressure_message(sample, frame_id, impl_->pressure_seq++);
   impl_->bag.write(topic, msg.header.stamp, msg);
+}
+
+void BagWriter::write_pressure(const std::string& topic, const PressureSample& sample,
+                               double receive_stamp) {
+  const auto msg = pressure_message(sample, "barometer", impl_->pressure_seq++);
+  impl_->bag.write(topic, to_ros(receive_stamp), msg);
 }
 
 template <typename Message>
