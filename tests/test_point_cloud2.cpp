@@ -182,3 +182,78 @@ TEST(PointCloud2Wire, FluidPressureParsesAndATruncatedOneIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// Three points of x y z (float32) and a time field `name` of `datatype`
+// (6 UINT32, 7 FLOAT32, 8 FLOAT64) holding `times`, stamped `stamp`.
+struct TimedCloud {
+  std::vector<std::uint8_t> bytes;
+  PointCloud2View view;
+  TimedCloud(double stamp, const char* name, std::uint8_t datatype,
+             const std::vector<double>& times) {
+    const std::uint32_t size = datatype == 8 ? 8 : 4;
+    view.stamp = stamp;
+    view.height = 1;
+    view.width = static_cast<std::uint32_t>(times.size());
+    view.point_step = 12 + size;
+    view.row_step = view.point_step * view.width;
+    view.fields = {{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {name, 12, datatype, 1}};
+    bytes.resize(view.row_step);
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      std::uint8_t* p = &bytes[i * view.point_step];
+      const float xyz[3] = {1.0f * i, 2.0f, 3.0f};
+      std::memcpy(p, xyz, 12);
+      if (datatype == 8) std::memcpy(p + 12, &times[i], 8);
+      if (datatype == 7) {
+        const auto f = static_cast<float>(times[i]);
+        std::memcpy(p + 12, &f, 4);
+      }
+      if (datatype == 6) {
+        const auto u = static_cast<std::uint32_t>(times[i]);
+        std::memcpy(p + 12, &u, 4);
+      }
+    }
+    view.data = bytes.data();
+    view.size = bytes.size();
+  }
+  munes::Scan decode() const {
+    munes::Scan scan;
+    EXPECT_TRUE(decode_point_cloud2(view, scan).ok);
+    return scan;
+  }
+};
+
+void expect_sweep_from(const munes::Scan& scan, double first_s) {
+  EXPECT_NEAR(scan.stamp, first_s, 1e-6);
+  ASSERT_TRUE(scan.has_time);
+  ASSERT_EQ(scan.points.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(scan.points[i].time, 0.05 * i, 1e-6);
+}
+
+}  // namespace
+
+TEST(PointCloud2Times, EveryDriversConventionGivesTheSameSweep) {
+  // Ours: stamped at the first point, times counting up.
+  expect_sweep_from(TimedCloud(100.0, "time", 7, {0, 0.05, 0.1}).decode(), 100.0);
+  // Velodyne driver: stamped at the last packet, times negative.
+  expect_sweep_from(TimedCloud(100.1, "time", 7, {-0.1, -0.05, 0}).decode(), 100.0);
+  // Ouster: `t`, uint32 nanoseconds from the stamp.
+  expect_sweep_from(TimedCloud(100.0, "t", 6, {0, 5e7, 1e8}).decode(), 100.0);
+  // Hesai: `timestamp`, float64 absolute seconds, whatever the header says.
+  const double t0 = 1700000000.25;
+  expect_sweep_from(TimedCloud(t0 + 0.1, "timestamp", 8, {t0, t0 + 0.05, t0 + 0.1}).decode(), t0);
+  expect_sweep_from(TimedCloud(0.0, "timestamp", 8, {t0, t0 + 0.05, t0 + 0.1}).decode(), t0);
+}
+
+TEST(PointCloud2Times, ASpanLongerThanASweepIsNotUsedAndSaysWhy) {
+  // Microseconds in a float field: 0.1 s read as 100000 s.
+  const TimedCloud c(100.0, "time", 7, {0, 50000, 100000});
+  munes::Scan scan;
+  const auto decoded = decode_point_cloud2(c.view, scan);
+  ASSERT_TRUE(decoded.ok);
+  EXPECT_FALSE(scan.has_time);
+  EXPECT_NE(decoded.time_unusable.find("longer than a sweep"), std::string::npos);
+  EXPECT_DOUBLE_EQ(scan.stamp, 100.0);
+  for (const auto& p : scan.points) EXPECT_EQ(p.time, 0.0f);
+}

@@ -75,6 +75,10 @@ BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
         report.warnings.push_back(options.scan_topic + " has no per-point time field");
         warned_time = true;
       }
+      if (!decoded.time_unusable.empty() && !warned_time) {
+        report.warnings.push_back(options.scan_topic + ": " + decoded.time_unusable);
+        warned_time = true;
+      }
       ++report.scans;
       on_scan(scan);
     } else if (on_pressure) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <optional>
 
 namespace munes::io {
@@ -165,6 +166,37 @@ bool parse_fluid_pressure(const std::uint8_t* bytes, std::size_t size, PressureS
   return true;
 }
 
+namespace {
+
+// Our scans are stamped at their first point, per-point times counting up
+// from it. The Velodyne driver stamps a scan at its last packet, so its
+// times are negative; the absolute time of every point is kept, only the
+// origin moves. A span longer than any sweep (a 5 Hz LiDAR's is 0.2 s) is
+// a unit misread, not a sweep: deskewing would smear the scan, so its
+// times are dropped with the reason.
+void start_at_first_point(Scan& scan, PointCloud2Decode& out) {
+  constexpr float kLongestSweepS = 1.0f;
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (const PointXYZIRT& p : scan.points)
+    if (std::isfinite(p.time)) {
+      lo = std::min(lo, p.time);
+      hi = std::max(hi, p.time);
+    }
+  if (!(hi >= lo)) return;
+  if (hi - lo > kLongestSweepS) {
+    scan.has_time = false;
+    out.time_unusable = "per-point times span " + std::to_string(hi - lo) +
+                        " s, longer than a sweep: not seconds of one sweep, not used";
+    for (PointXYZIRT& p : scan.points) p.time = 0;
+    return;
+  }
+  if (lo >= 0) return;
+  scan.stamp += lo;
+  for (PointXYZIRT& p : scan.points) p.time -= lo;
+}
+
+}  // namespace
+
 PointCloud2Decode decode_point_cloud2(const PointCloud2View& msg, Scan& scan) {
   PointCloud2Decode out;
   scan.stamp = msg.stamp;
@@ -192,6 +224,7 @@ PointCloud2Decode decode_point_cloud2(const PointCloud2View& msg, Scan& scan) {
   scan.has_time = ft.has_value();
   // No points: done (a height of 4e9 rows of width 0 would loop for seconds).
   const std::uint32_t rows = msg.width == 0 ? 0 : msg.height;
+  std::optional<double> origin;  // the first absolute per-point time
   scan.points.reserve(static_cast<std::size_t>(msg.width) * rows);
   for (std::uint32_t row = 0; row < rows; ++row) {
     const std::uint8_t* base = msg.data + static_cast<std::size_t>(row) * msg.row_step;
@@ -208,15 +241,18 @@ PointCloud2Decode decode_point_cloud2(const PointCloud2View& msg, Scan& scan) {
       }
       if (ft) {
         double t = ft->read(p);
-        if (ft->is_integer())
-          t *= 1e-9;  // Ouster/Nebula: nanoseconds
-        else if (t > 1e5)
-          t -= scan.stamp;  // absolute stamps (Hesai)
+        if (ft->is_integer()) t *= 1e-9;  // Ouster/Nebula: nanoseconds
+        if (t > 1e5) {                    // absolute stamps (Hesai; absolute ns)
+          if (!origin) origin = t;        // counted from here in double, then float
+          t -= *origin;
+        }
         q.time = static_cast<float>(t);
       }
       scan.points.push_back(q);
     }
   }
+  if (origin) scan.stamp = *origin;
+  if (scan.has_time) start_at_first_point(scan, out);
   out.ok = true;
   return out;
 }

@@ -31,6 +31,7 @@ struct PointCloud2Decode {
   bool ok = false;
   std::string reason;  ///< why not, when !ok
   bool missing_ring = false, missing_time = false;
+  std::string time_unusable;  ///< why a time field there was not used, else empty
 };
 
 /// Parses a serialised sensor_msgs/PointCloud2 (ROS1 wire format, as a bag
@@ -47,8 +48,11 @@ bool parse_fluid_pressure(const std::uint8_t* bytes, std::size_t size, PressureS
 /// Fills `scan` from the view. x y z must be there; intensity (or
 /// reflectivity), ring (or channel) and time (t, timestamp, time_stamp) are
 /// taken when present, of any numeric type: integer times are nanoseconds,
-/// float times above 1e5 absolute seconds. A cloud whose fields or rows do
-/// not fit in its data is refused with a reason, never read past its end.
+/// times above 1e5 s absolute. The scan is stamped at its first point and
+/// times count up from it (a driver stamping at the last packet, as the
+/// Velodyne driver does, gives negative times: its stamp moves, the points'
+/// absolute times stay); a time span longer than a sweep is not used. A cloud whose fields or rows
+/// do not fit in its data is refused with a reason, never read past its end.
 PointCloud2Decode decode_point_cloud2(const PointCloud2View& msg, Scan& scan);
 
 }  // namespace munes::io
