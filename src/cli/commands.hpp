@@ -9,7 +9,13 @@
 namespace munes::cli {
 
 /// Exit codes shared by every subcommand.
-enum ExitCode : int { kOk = 0, kInputError = 2, kNoRoute = 3, kInternalError = 4 };
+enum ExitCode : int {
+  kOk = 0,
+  kInputError = 2,
+  kNoRoute = 3,
+  kInternalError = 4,
+  kInterrupted = 130
+};
 
 struct BagInfoOptions {
   std::string path;

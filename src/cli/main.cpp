@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "munes/core/error.hpp"
 #include "munes/core/version.hpp"
 #include "option_defaults.hpp"
@@ -352,6 +353,9 @@ int main(int argc, char** argv) {
   } catch (const munes::InputError& e) {
     one_line_error(e.what());
     return kInputError;
+  } catch (const Interrupted&) {
+    std::fprintf(stderr, "munes: interrupted: nothing written\n");
+    return kInterrupted;
   } catch (const std::exception& e) {
     one_line_error(std::string("internal error: ") + e.what());
     return kInternalError;

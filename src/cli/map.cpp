@@ -3,13 +3,14 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "bag_stream.hpp"
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "map_recording.hpp"
 #include "mount.hpp"
 #include "munes/core/error.hpp"
@@ -25,9 +26,6 @@
 namespace munes::cli {
 namespace {
 namespace fs = std::filesystem;
-
-volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_interrupt(int) { g_interrupted = 1; }
 
 void warn(const std::string& m) { std::fprintf(stderr, "munes: warning: %s\n", m.c_str()); }
 
@@ -125,16 +123,14 @@ MappedRecording map_recording(const MapOptions& o, const mapping::MappingConfig&
   io::BagReadOptions options;
   options.scan_topic = o.scan_topic;
   options.pressure_topic = o.pressure_topic;
-  g_interrupted = 0;
-  auto previous_int = std::signal(SIGINT, on_interrupt);
-  auto previous_term = std::signal(SIGTERM, on_interrupt);
+  std::optional<InterruptScope> signals(std::in_place);
   MappedRecording out;
   BagStream stream(o.bag, options, config.use_pressure);
   BagStream::Item item;
   StampOutlierFilter<Scan> stamps;
   std::size_t read = 0;
   while (stream.next(&item)) {
-    if (g_interrupted) {
+    if (signals->requested()) {
       stream.stop();
       out.interrupted = true;
       break;
@@ -151,8 +147,7 @@ MappedRecording map_recording(const MapOptions& o, const mapping::MappingConfig&
   if (stamps.dropped() > 0)
     warn(std::to_string(stamps.dropped()) + " scans dropped: stamp ahead of the scans after it");
   out.bag = stream.report();
-  std::signal(SIGINT, previous_int);
-  std::signal(SIGTERM, previous_term);
+  signals.reset();
   if (out.interrupted)
     warn("interrupted: mapping the " + std::to_string(mapper.scans()) + " scans read");
   for (const std::string& w : out.bag.warnings) warn(w);
@@ -219,7 +214,7 @@ int run_map(const MapOptions& o) {
     if (!o.out_bag.empty()) std::printf("  result bag: %s\n", o.out_bag.c_str());
   }
   if (!o.truth_dir.empty()) print_evaluation(run.result.folder, o.truth_dir);
-  return run.interrupted ? 130 : kOk;
+  return run.interrupted ? kInterrupted : kOk;
 }
 
 }  // namespace munes::cli

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "munes/core/error.hpp"
 #include "munes/core/stamp_outliers.hpp"
 #include "munes/io/atomic_file.hpp"
@@ -40,15 +41,28 @@ int run_odometry(const OdometryOptions& o) {
   options.scan_topic = o.scan_topic;
   StampOutlierFilter<Scan> stamps;
   std::size_t read = 0;
-  const io::BagReadReport report = io::read_bag(
-      o.bag, options,
-      [&](const Scan& scan) {
-        if (auto released = stamps.push(scan)) odom.process(*released);
-        progress.update(++read, expected);
-      },
-      nullptr);
+  io::BagReadReport report;
+  bool interrupted = false;
+  {
+    const InterruptScope signals;
+    try {
+      report = io::read_bag(
+          o.bag, options,
+          [&](const Scan& scan) {
+            if (signals.requested()) throw Interrupted();
+            if (auto released = stamps.push(scan)) odom.process(*released);
+            progress.update(++read, expected);
+          },
+          nullptr);
+    } catch (const Interrupted&) {
+      interrupted = true;  // the poses of the scans read so far are written
+    }
+  }
   if (auto last = stamps.finish()) odom.process(*last);
   progress.finish();
+  if (interrupted)
+    std::fprintf(stderr, "munes: warning: interrupted: writing the poses of the %zu scans read\n",
+                 read);
   for (const std::string& w : report.warnings)
     std::fprintf(stderr, "munes: warning: %s\n", w.c_str());
   if (stamps.dropped() > 0)
@@ -67,7 +81,7 @@ int run_odometry(const OdometryOptions& o) {
         "%zu vertically unconstrained, %.2f ms a scan, %.1f s -> %s\n",
         s.accepted, s.skipped, s.path_length_m, s.keyframes, s.degenerate, s.vertical_degenerate,
         s.accepted ? s.total_ms / s.accepted : 0.0, seconds, o.out.c_str());
-  return kOk;
+  return interrupted ? kInterrupted : kOk;
 }
 
 }  // namespace munes::cli

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "mount.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/atomic_file.hpp"
@@ -76,7 +77,13 @@ SimulationSummary simulate_to_folder(const SimulateOptions& o) {
     bag.write_pressure("/pressure", p, received);
   };
   Progress progress("simulate: scans", o.quiet);
-  sink.on_progress = [&](std::size_t done, std::size_t all) { progress.update(done, all); };
+  // Interrupted, a simulation leaves nothing: the bag's partial file goes
+  // with its writer, the other outputs are written after the last scan.
+  const InterruptScope signals;
+  sink.on_progress = [&](std::size_t done, std::size_t all) {
+    if (signals.requested()) throw Interrupted();
+    progress.update(done, all);
+  };
   const sim::SimulationResult r = sim::simulate(spec, cfg, sink);
   bag.close();
   io::write_tum(o.out + "/groundtruth.tum", r.ground_truth);
