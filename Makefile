@@ -6,7 +6,15 @@ JOBS ?= $(shell nproc)
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 
-.PHONY: all build setup test demo bench fuzz format clean
+ASAN_BUILD ?= build-asan
+# Left out of `make asan` unless ASAN_ALL=1: the end-to-end runs (a building
+# simulated and mapped over minutes, the demo, the report in Chromium), a
+# few minutes each un-instrumented. Their code is run instrumented by the
+# short tests (short bags mapped, every reader, the planner).
+ASAN_LONG := ^(Demo|Report|Mapper|MapVoxelizer|FlightEnds|TransitionKinds|LidarFaults)\.|^MapCli\.(PlansOn|LoopsAre|TheResultBag|WritesEvery|AnInterrupted|TheBagPath)
+ASAN_EXCLUDE := $(if $(ASAN_ALL),,-E '$(ASAN_LONG)')
+
+.PHONY: all build setup test asan demo bench fuzz format clean
 
 all: build
 
@@ -19,6 +27,17 @@ build: setup
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+# The suite built with AddressSanitizer and UndefinedBehaviorSanitizer (gcc):
+# any report fails the test that caused it.
+asan: setup
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
+	  -DMUNES_BUILD_BENCH=OFF \
+	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
+	@cmake --build $(ASAN_BUILD) -j$(JOBS)
+	@cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j$(JOBS) $(ASAN_EXCLUDE)
 
 demo: build
 	@$(BUILD)/bin/munes demo
@@ -33,7 +52,7 @@ fuzz: build
 	  -DMUNES_FUZZ=ON -DMUNES_BUILD_TESTS=OFF -DMUNES_BUILD_BENCH=OFF \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
-	@cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_bag fuzz_ros_messages fuzz_files fuzz_yaml
+	@cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_bag fuzz_ros_messages fuzz_files fuzz_yaml fuzz_map_folder
 	@bash scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS) $(BUILD)/bin/munes
 
 format:

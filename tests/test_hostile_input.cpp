@@ -66,7 +66,7 @@ TEST(HostileInput, YamlOfTheWrongShapeIsAnInputError) {
   expect_one_line_error("tour --building building1 --stops " + write("s.yaml", "hello\n").string(),
                         "expected stops");
   expect_one_line_error("tour --building building1 --stops " + work_dir().string(),
-                        "not a readable file");
+                        "is a directory");
   expect_one_line_error(
       "plan --from 0:1,1 --to 0:2,2 --building " +
           write("b.yaml", "name: x\nfloors: {count: 2}\nfootprint: [0,0,10,10]\nspaces: 5\n")
