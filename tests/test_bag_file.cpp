@@ -280,6 +280,12 @@ TEST(BagFile, OtherFilesAndVersionsAreRefusedByName) {
   expect_error("#ROSBAG V2.0\ngarbage and more garbage", "damaged beyond reading");
 }
 
+TEST(BagFile, AnEmptyInputIsNotABag) {
+  // fuzz_bag's first finding: reading zero bytes of an empty buffer passed
+  // a null pointer to memcpy (undefined, caught by UBSan in make asan).
+  EXPECT_THROW(io::BagFile(io::memory_source({})), InputError);
+}
+
 TEST(BagFile, ABagOfNoRecordsHasNoMessages) {
   auto bag = io::BagFile(
       io::memory_source({'#', 'R', 'O', 'S', 'B', 'A', 'G', ' ', 'V', '2', '.', '0', '\n'}));
