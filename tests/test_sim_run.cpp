@@ -190,6 +190,9 @@ TEST(SimulateCli, WritesBagGroundTruthSegmentsAndSpec) {
       << spec_text;
   ASSERT_EQ(run("bag info " + (out / "run.bag").string(), &text), 0);
   EXPECT_NE(text.find("sensor_msgs/PointCloud2"), std::string::npos);
+  ASSERT_EQ(run("bag info --json " + (out / "run.bag").string(), &text), 0);
+  EXPECT_NE(text.find("\"format\": \"munes.bag_info/1\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"start_s\""), std::string::npos) << text;
 }
 
 TEST(SimulateCli, BadInputGetsOneLineAndNonZeroExit) {

@@ -11,11 +11,12 @@ int run_bag_info(const BagInfoOptions& o) {
   const io::BagInfo info = io::read_bag_info(o.path);
   if (o.json) {
     nlohmann::json j;
+    j["format"] = "munes.bag_info/1";
     j["path"] = info.path;
     j["size_bytes"] = info.size_bytes;
     j["messages"] = info.messages;
-    j["start"] = info.start;
-    j["end"] = info.end;
+    j["start_s"] = info.start;  // bag receive time of the first and last message
+    j["end_s"] = info.end;
     j["duration_s"] = info.duration();
     if (!info.damage.empty()) j["damage"] = info.damage;
     for (const auto& t : info.topics)
