@@ -1,5 +1,6 @@
 // Reading a ROS1 bag's scans and pressure through our checked reader of
 // the bag format (bag_file.hpp); rosbag_storage only writes.
+#include <filesystem>
 #include <map>
 
 #include "munes/io/bag.hpp"
@@ -19,7 +20,7 @@ BagInfo read_bag_info(const std::string& path) {
   BagFile bag = open_bag(path);
   BagInfo info;
   info.path = path;
-  info.size_bytes = open_file_source(path)->size();
+  info.size_bytes = std::filesystem::file_size(path);  // a regular file: open_bag checked
   std::map<std::string, BagTopicInfo> topics;
   bool first = true;
   for (const BagConnection& c : bag.connections()) {
