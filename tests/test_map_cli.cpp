@@ -23,6 +23,7 @@
 #include "munes/sim/simulate.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/tour_run.hpp"
 
 namespace {
 
@@ -36,47 +37,10 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(in);
 }
 
-// building1's tour (floors 1 -> 2 by stairs, back by elevator) at a coarse
-// azimuth, with the ground-truth map folder beside it.
-const fs::path& tour_run() {
-  static const fs::path dir = [] {
-    const fs::path d = work_dir() / "tour";
-    const auto r = test::run_cli(
-        "simulate -q --scenario tour --building building1 --seed 1 "
-        "--azimuth-step 0.8 --out " +
-        d.string() + " --map-out " + (d / "truth").string());
-    EXPECT_EQ(r.code, 0) << r.out;
-    return d;
-  }();
-  return dir;
-}
-
-// The first ground-truth pose as --initial-pose takes it (the robot starts level).
-std::string initial_pose(const fs::path& run) {
-  const StampedPose p = io::read_tum((run / "groundtruth.tum").string()).poses().front();
-  const Eigen::Vector3d x = p.orientation.toRotationMatrix().col(0);
-  std::ostringstream s;
-  s.precision(12);
-  s << p.position.x() << "," << p.position.y() << "," << p.position.z() << ",0,0,"
-    << std::atan2(x.y(), x.x()) * 180 / M_PI;
-  return s.str();
-}
-
-const fs::path& tour_map() {
-  static const fs::path dir = [] {
-    const fs::path out = tour_run() / "map";
-    const auto r =
-        test::run_cli("map -q --bag " + (tour_run() / "run.bag").string() + " --out " +
-                      out.string() + " --start-floor 1 --initial-pose " + initial_pose(tour_run()) +
-                      " --out-bag " + (tour_run() / "result.bag").string());
-    EXPECT_EQ(r.code, 0) << r.out;
-    return out;
-  }();
-  return dir;
-}
+const test::TourRun& tour() { return test::tour_run(); }
 
 TEST(MapCli, WritesEveryFileAndTheyReadBack) {
-  const fs::path& d = tour_map();
+  const fs::path d = tour().map();
   for (const char* f :
        {"map.pcd", "ground.pcd", "trajectory.tum", "keyframes.tum", "floors.json",
         "transitions.json", "elevators.json", "stairs.json", "summary.json", "altitude.csv"})
@@ -111,19 +75,18 @@ TEST(MapCli, WritesEveryFileAndTheyReadBack) {
   EXPECT_EQ(folder.trajectory.size(), summary["scans"].get<std::size_t>());
 
   // The trajectory in evo's format, through munes eval traj.
-  const auto ate =
-      test::run_cli("eval traj --json --gt " + (tour_run() / "groundtruth.tum").string() +
-                    " --est " + (d / "trajectory.tum").string());
+  const auto ate = test::run_cli("eval traj --json --gt " + tour().groundtruth().string() +
+                                 " --est " + (d / "trajectory.tum").string());
   ASSERT_EQ(ate.code, 0) << ate.out;
   EXPECT_LT(nlohmann::json::parse(ate.out)["ate"]["rmse_m"].get<double>(), 0.15);
 }
 
 // The result bag as Debian's rosbag reads it (tests/support/read_result_bag.py).
 TEST(MapCli, TheResultBagReadsBackWithRosbag) {
-  const fs::path& map = tour_map();
+  const fs::path map = tour().map();
   const auto r =
       test::run_shell("/usr/bin/python3 " MUNES_SOURCE_DIR "/tests/support/read_result_bag.py " +
-                      (tour_run() / "result.bag").string() + " 2>&1");
+                      tour().result_bag().string() + " 2>&1");
   ASSERT_EQ(r.code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   const nlohmann::json& topics = j["topics"];
@@ -155,7 +118,7 @@ TEST(MapCli, TheResultBagReadsBackWithRosbag) {
 }
 
 TEST(MapCli, TheResultBagNeverOverwritesTheRecording) {
-  const fs::path bag = tour_run() / "run.bag";
+  const fs::path bag = tour().bag();
   const auto size = fs::file_size(bag);
   const auto r = test::run_cli("map -q --bag " + bag.string() + " --out " +
                                (work_dir() / "never").string() + " --out-bag " + bag.string());
@@ -182,13 +145,13 @@ std::pair<double, bool> plan(const fs::path& map, const std::string& car_floor) 
 TEST(MapCli, PlansOnTheMappedFolderAsOnTheGroundTruth) {
   // The paper's example: the same trip, the car waiting on one floor or the other.
   for (const char* car : {"1", "2"}) {
-    const auto truth = plan(tour_run() / "truth", car);
-    const auto mapped = plan(tour_map(), car);
+    const auto truth = plan(tour().truth(), car);
+    const auto mapped = plan(tour().map(), car);
     EXPECT_EQ(mapped.second, truth.second) << "car on floor " << car;
     EXPECT_NEAR(mapped.first, truth.first, 0.05 * truth.first) << "car on floor " << car;
   }
-  EXPECT_TRUE(plan(tour_run() / "truth", "1").second);   // the car at hand: ride
-  EXPECT_FALSE(plan(tour_run() / "truth", "2").second);  // the car upstairs: stairs
+  EXPECT_TRUE(plan(tour().truth(), "1").second);   // the car at hand: ride
+  EXPECT_FALSE(plan(tour().truth(), "2").second);  // the car upstairs: stairs
 }
 
 // 15 s of building1 at a coarse azimuth.
@@ -314,7 +277,7 @@ TEST(MapCli, NoPressureMapsWithTheLidarAloneAndSaysSo) {
 
 TEST(MapCli, AnInterruptedRunWritesWhatWasMapped) {
   const fs::path out = work_dir() / "interrupted";
-  const std::string bag = (tour_run() / "run.bag").string();
+  const std::string bag = tour().bag().string();
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -366,15 +329,15 @@ TEST(MapCli, AnUnreadableMessageIsSkippedAndCounted) {
 }  // namespace
 
 TEST(MapCli, LoopsAreSearchedPerFloorAndOnlyTrueOnesAccepted) {
-  const fs::path out = tour_run() / "map_loops";
+  const fs::path out = work_dir() / "map_loops";
   const auto r =
-      test::run_cli("map -q --loops --bag " + (tour_run() / "run.bag").string() + " --out " +
-                    out.string() + " --start-floor 1 --initial-pose " + initial_pose(tour_run()));
+      test::run_cli("map -q --loops --bag " + tour().bag().string() + " --out " + out.string() +
+                    " --start-floor 1 --initial-pose " + test::initial_pose(tour().groundtruth()));
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream in(out / "loops.json");
   const nlohmann::json loops = nlohmann::json::parse(in);
   EXPECT_EQ(loops["format"], "munes.loops/1");
-  const Trajectory truth(io::read_tum((tour_run() / "groundtruth.tum").string()));
+  const Trajectory truth(io::read_tum(tour().groundtruth().string()));
   int accepted = 0;
   for (const auto& l : loops["loops"]) {
     if (!l["accepted"].get<bool>()) continue;
@@ -387,10 +350,9 @@ TEST(MapCli, LoopsAreSearchedPerFloorAndOnlyTrueOnesAccepted) {
   EXPECT_GT(accepted, 5);  // building1's tour walks its floors twice
   // The loops leave the map at least as close to the truth as without them.
   const auto ate = [&](const fs::path& map) {
-    const auto e =
-        test::run_cli("eval traj --json --gt " + (tour_run() / "groundtruth.tum").string() +
-                      " --est " + (map / "trajectory.tum").string());
+    const auto e = test::run_cli("eval traj --json --gt " + tour().groundtruth().string() +
+                                 " --est " + (map / "trajectory.tum").string());
     return nlohmann::json::parse(e.out)["ate"]["rmse_m"].get<double>();
   };
-  EXPECT_LE(ate(out), ate(tour_map()) + 0.005);
+  EXPECT_LE(ate(out), ate(tour().map()) + 0.005);
 }

@@ -10,13 +10,15 @@
 #include <optional>
 #include <queue>
 
+#include "munes/io/map_folder.hpp"
 #include "munes/planning/nav_graph.hpp"
+#include "munes/sim/building.hpp"
 #include "munes/sim/geometry.hpp"
-#include "munes/sim/true_map.hpp"
 #include "munes/voxel/building_raster.hpp"
 #include "munes/voxel/map_voxelizer.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/tour_run.hpp"
 
 namespace {
 
@@ -28,38 +30,18 @@ const sim::BuildingSpec& building1() {
   return spec;
 }
 
-// One simulated tour for all tests: floors 1 -> 2 -> 1, by stairs and elevator.
+// building1's tour, floors 1 -> 2 -> 1 by stairs and elevator: the
+// simulator's ground-truth map folder (support/tour_run.hpp).
+std::string tour_folder() { return munes::test::tour_run().truth().string(); }
+
 const io::MapFolder& tour_map() {
-  static const io::MapFolder folder = [] {
-    sim::SimulationConfig cfg;
-    cfg.scenario = "tour";
-    cfg.seed = 1;
-    cfg.lidar.azimuth_step_deg = 0.8;
-    sim::TrueMapBuilder builder(building1(), cfg);
-    const sim::Motion* motion = nullptr;
-    sim::SimulationSink sink;
-    sink.on_motion = [&](const sim::Motion& m) { motion = &m; };
-    sink.on_scan = [&](const Scan& s) {
-      builder.add(s, [&](double t) { return sim::sensor_pose(*motion, cfg.mount, t - cfg.epoch); });
-    };
-    const sim::SimulationResult run = sim::simulate(building1(), cfg, sink);
-    return builder.finish(run);
-  }();
+  static const io::MapFolder folder = io::read_map_folder(tour_folder());
   return folder;
 }
 
 const voxel::NavigationMap& tour_navigation() {
   static const voxel::NavigationMap map = voxel::voxelize_map_folder(tour_map());
   return map;
-}
-
-std::string tour_folder() {
-  static const std::string dir = [] {
-    const fs::path d = munes::test::scratch_dir("test_map_voxelizer") / "map";
-    io::write_map_folder(d.string(), tour_map());
-    return d.string();
-  }();
-  return dir;
 }
 
 double feet_distance_to_trajectory(const io::MapFolder& folder, const Eigen::Vector3d& p) {

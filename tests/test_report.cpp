@@ -16,6 +16,7 @@
 #include "support/png.hpp"
 #include "support/run_cli.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/tour_run.hpp"
 
 namespace {
 
@@ -31,39 +32,44 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-// building1's tour (stairs up, elevator down), mapped with the barometer, a
-// route planned on the map from the start to the highest place visited, and
-// the report of all three.
+// building1's tour (stairs up, elevator down) mapped with the barometer
+// (support/tour_run.hpp), a route planned on the map from the start to the
+// highest place visited, and the report of all three.
 struct Run {
   fs::path recording, map, plan, report;
 };
 
 const Run& run() {
   static const Run r = [] {
+    const munes::test::TourRun& tour = munes::test::tour_run();
     Run out;
-    out.recording = work_dir() / "recording";
-    out.map = work_dir() / "map";
+    out.recording = tour.recording();
+    out.map = tour.map();
     out.plan = work_dir() / "plan.json";
     out.report = work_dir() / "report.html";
-    auto sim = run_cli(
-        "simulate -q --scenario tour --building building1 --seed 1 --azimuth-step 0.8 --out " +
-        out.recording.string());
-    EXPECT_EQ(sim.code, 0) << sim.out;
-    // The floor the run starts on and the highest, from the simulator's segments.
+    // The floor the run starts on, and the middle of its longest stay on the
+    // highest floor (away from the stairs' ends), from the simulator's segments.
     const nlohmann::json segments =
         nlohmann::json::parse(read_file(out.recording / "segments.json"));
     const int first = segments["segments"].front()["floor"].get<int>();
     int last = first;
-    for (const auto& seg : segments["segments"])
-      if (seg.contains("floor")) last = std::max(last, seg["floor"].get<int>());
-    auto map = run_cli("map -q --bag " + (out.recording / "run.bag").string() + " --out " +
-                       out.map.string() + " --start-floor " + std::to_string(first));
-    EXPECT_EQ(map.code, 0) << map.out;
-    // From where the run started to its highest pose.
+    double t_top = 0, longest = -1;
+    for (const auto& seg : segments["segments"]) {
+      if (!seg.contains("floor")) continue;
+      const int floor = seg["floor"].get<int>();
+      const double t0 = seg["t_start_s"].get<double>(), t1 = seg["t_end_s"].get<double>();
+      if (floor > last || (floor == last && t1 - t0 > longest)) {
+        last = floor;
+        longest = t1 - t0;
+        t_top = (t0 + t1) / 2;
+      }
+    }
+    // From where the run started to where it was mapped at that time.
     const auto poses = munes::io::read_tum((out.map / "trajectory.tum").string()).poses();
-    const auto top = std::max_element(poses.begin(), poses.end(), [](const auto& a, const auto& b) {
-      return a.position.z() < b.position.z();
-    });
+    const auto top =
+        std::min_element(poses.begin(), poses.end(), [&](const auto& a, const auto& b) {
+          return std::abs(a.stamp - t_top) < std::abs(b.stamp - t_top);
+        });
     auto at = [](int floor, const munes::StampedPose& p) {
       return std::to_string(floor) + ":" + std::to_string(p.position.x()) + "," +
              std::to_string(p.position.y());
