@@ -7,12 +7,13 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 
 ASAN_BUILD ?= build-asan
-# Left out of `make asan` unless ASAN_ALL=1: the end-to-end runs (a building
-# simulated and mapped over minutes, the demo, the report in Chromium), a
-# few minutes each un-instrumented. Their code is run instrumented by the
-# short tests (short bags mapped, every reader, the planner).
+# ASAN_QUICK=1 leaves out the end-to-end runs (a building simulated and
+# mapped over minutes, the demo, the report in Chromium), which take about
+# eight times as long instrumented; CI runs them all.
 ASAN_LONG := ^(Demo|Report|Mapper|MapVoxelizer|FlightEnds|TransitionKinds|LidarFaults)\.|^MapCli\.(PlansOn|LoopsAre|TheResultBag|WritesEvery|AnInterrupted|TheBagPath)
-ASAN_EXCLUDE := $(if $(ASAN_ALL),,-E '$(ASAN_LONG)')
+ASAN_EXCLUDE := $(if $(ASAN_QUICK),-E '$(ASAN_LONG)',)
+# Seconds a test may take instrumented (the demo takes about 8 min).
+ASAN_TEST_TIMEOUT ?= 1800
 
 .PHONY: all build setup test asan demo bench fuzz format clean
 
@@ -32,7 +33,7 @@ test: build
 # any report fails the test that caused it.
 asan: setup
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
-	  -DMUNES_BUILD_BENCH=OFF \
+	  -DMUNES_BUILD_BENCH=OFF -DMUNES_TEST_TIMEOUT=$(ASAN_TEST_TIMEOUT) \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
 	@cmake --build $(ASAN_BUILD) -j$(JOBS)

@@ -19,7 +19,11 @@ namespace fs = std::filesystem;
 const fs::path& work_dir() { return munes::test::scratch_dir("test_demo"); }
 
 TEST(Demo, RunsTheWholeSystemAndLeavesEveryOutput) {
+  // The folder of an earlier demo cut short: its outputs are replaced.
   const fs::path out = work_dir() / "demo";
+  fs::create_directories(out / "recording");
+  std::ofstream(out / "demo.json") << R"({"format": "munes.demo/1", "status": "running"})";
+  std::ofstream(out / "recording" / "run.bag") << "a bag cut short";
   // stdout alone: the progress lines go to stderr and must not mix in.
   const auto r = munes::test::run_shell(std::string(MUNES_CLI) + " demo --out " + out.string() +
                                         " 2>/dev/null");
@@ -46,10 +50,7 @@ TEST(Demo, RunsTheWholeSystemAndLeavesEveryOutput) {
     EXPECT_EQ(nlohmann::json::parse(plan)["format"], "munes.itinerary/1");
   }
 
-  // A second run replaces the first's outputs.
-  const auto again = munes::test::run_cli("demo -q --out " + out.string());
-  EXPECT_EQ(again.code, 0) << again.out;
-  EXPECT_TRUE(again.out.empty()) << again.out;
+  EXPECT_GT(fs::file_size(out / "recording" / "run.bag"), 1000000u) << "the old bag was kept";
 }
 
 TEST(Demo, RefusesAFolderThatIsNotAnEarlierDemos) {
