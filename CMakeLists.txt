@@ -57,6 +57,16 @@ target_link_libraries(munes PUBLIC Eigen3::Eigen TBB::tbb yaml-cpp spdlog::spdlo
                       nlohmann_json::nlohmann_json PRIVATE embree Ceres::ceres nanoflann::nanoflann
                       BZip2::BZip2 PkgConfig::LZ4)
 target_compile_options(munes PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# The sanitizer build (make asan) keeps every check but one in the ICP's inner
+# loops: they enter a scope of fixed-size Eigen values per point and per
+# iteration, and ASan's use-after-scope poisoning of each made the
+# whole-building tests three times slower.
+option(MUNES_ASAN_ICP_WITHOUT_SCOPE_CHECK "registration and local map without use-after-scope" OFF)
+if(MUNES_ASAN_ICP_WITHOUT_SCOPE_CHECK)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/odometry/registration.cpp
+                              ${CMAKE_SOURCE_DIR}/src/odometry/local_map.cpp
+                              PROPERTIES COMPILE_OPTIONS -fno-sanitize-address-use-after-scope)
+endif()
 
 # ---------------------------------------------------------------- ROS1 bag adapter
 # ROS1 message headers do not compile as C++20: this adapter is C++17 and

@@ -33,7 +33,7 @@ test: build
 # any report fails the test that caused it.
 asan: setup
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
-	  -DMUNES_BUILD_BENCH=OFF -DMUNES_TEST_TIMEOUT=$(ASAN_TEST_TIMEOUT) \
+	  -DMUNES_BUILD_BENCH=OFF -DMUNES_TEST_TIMEOUT=$(ASAN_TEST_TIMEOUT) -DMUNES_ASAN_ICP_WITHOUT_SCOPE_CHECK=ON \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
 	@cmake --build $(ASAN_BUILD) -j$(JOBS)
