@@ -160,6 +160,37 @@ TEST(BaroFaults, ThirtySecondsOfDropoutAcrossAFloorChange) {
   }
 }
 
+// A four-storey ride with all of the car's motion inside a dropout: no
+// sample sees the car move, only the altitude a storey apart on each side.
+TEST(BaroFaults, ARideWhollyInsideADropoutIsFoundAndSaidToBeThere) {
+  BaroCase c;
+  c.spec = sim::building_preset("tower5");
+  c.geo = sim::build_geometry(c.spec);
+  c.motion =
+      sim::plan_route(c.spec, c.geo,
+                      sim::parse_route_yaml("start: {floor: 1, x: 8.0, y: 8.0, yaw_deg: 180}\n"
+                                            "steps:\n"
+                                            "  - pause: 3\n"
+                                            "  - elevator: {to: 5, via: E0}\n"
+                                            "  - pause: 15\n"));
+  c.seed = 4;
+  const sim::MotionSegment& ride = c.change("elevator");
+  // The segment holds the wait and the doors too: a dropout from its start to
+  // 7 s before its end covers the car's motion.
+  const double t0 = ride.t_start - 1, t1 = ride.t_end - 7;
+  const BaroOutcome o =
+      run_baro(c, {"baro-dropout:" + std::to_string(t0) + ":" + std::to_string(t1)});
+  ASSERT_TRUE(o.error.empty()) << o.error;
+  ASSERT_EQ(o.found, 1u) << describe(o);
+  EXPECT_EQ(o.result.track.transitions[0].from_floor, 1) << describe(o);
+  EXPECT_EQ(o.result.track.transitions[0].to_floor, 5) << describe(o);
+  EXPECT_EQ(o.result.track.final_floor, 5);
+  EXPECT_LT(o.max_floor_error_m, 0.3) << describe(o);
+  ASSERT_EQ(o.result.samples.events.size(), 1u) << describe(o);
+  EXPECT_NE(o.result.samples.events[0].find("happened in a"), std::string::npos)
+      << o.result.samples.events[0];
+}
+
 TEST(BaroFaults, NoBarometerAtAllIsRefusedWithTheReason) {
   const BaroOutcome o = run_baro(tour(), {"baro-none"});
   EXPECT_NE(o.error.find("fewer than two usable pressure samples"), std::string::npos) << o.error;

@@ -29,7 +29,9 @@ void start_changes_at_their_gaps(FloorTrack& track, const std::vector<AltitudeSa
       if (gap <= limit || a[i].stamp < t.t_start - params.settle_s || a[i - 1].stamp >= t.t_end)
         continue;
       if (std::abs(a[i].altitude_m - a[i - 1].altitude_m) < 0.5 * std::abs(t.dz_m)) continue;
-      if (a[i - 1].stamp >= t.t_start) continue;
+      // Seen starting before the gap opened: the change's start is the last
+      // still sample, so a change starting at the gap starts one sample before.
+      if (i >= 2 && a[i - 2].stamp > t.t_start) continue;
       char buf[200];
       std::snprintf(buf, sizeof buf,
                     "the floor change %d -> %d happened in a %.1f s gap of the pressure samples "

@@ -35,9 +35,23 @@ struct Movements {
 std::vector<Span> joined_runs(const std::vector<AltitudeSample>& altitudes,
                               const std::vector<AltitudeSample>& speed, const FloorTrackerParams& p,
                               std::vector<bool>& real) {
+  // Moving samples: fast in the speed, or bounding a gap in the samples wider
+  // than the speed's window across which the altitude moved wiggle_m or more
+  // (no sample's window holds both sides, so the speed is blind to a floor
+  // change made in the gap; the sensor cannot get that far without moving).
+  // Both samples around such a gap are moving.
+  auto moving = [&](std::size_t i) {
+    if (std::abs(speed[i].altitude_m) > p.moving_speed_mps) return true;
+    auto jump = [&](std::size_t b) {  // the gap between samples b - 1 and b
+      return b > 0 && b < altitudes.size() &&
+             altitudes[b].stamp - altitudes[b - 1].stamp > 2 * p.speed_half_window_s &&
+             std::abs(altitudes[b].altitude_m - altitudes[b - 1].altitude_m) >= p.wiggle_m;
+    };
+    return jump(i) || jump(i + 1);
+  };
   std::vector<Span> runs;
   for (std::size_t i = 0; i < speed.size(); ++i) {
-    if (std::abs(speed[i].altitude_m) <= p.moving_speed_mps) continue;
+    if (!moving(i)) continue;
     if (!runs.empty() && runs.back().last + 1 == i)
       runs.back().last = i;
     else
