@@ -59,8 +59,8 @@ target_link_libraries(munes PUBLIC Eigen3::Eigen TBB::tbb yaml-cpp spdlog::spdlo
 target_compile_options(munes PRIVATE -Wall -Wextra -Wno-unused-parameter)
 # The sanitizer build (make asan) keeps every check but one in the ICP's inner
 # loops: they enter a scope of fixed-size Eigen values per point and per
-# iteration, and ASan's use-after-scope poisoning of each made the
-# whole-building tests three times slower.
+# iteration, and ASan's use-after-scope poisoning of each made an
+# instrumented demo 1.8 times slower (BENCHMARKS.md, "Sanitizers").
 option(MUNES_ASAN_ICP_WITHOUT_SCOPE_CHECK "registration and local map without use-after-scope" OFF)
 if(MUNES_ASAN_ICP_WITHOUT_SCOPE_CHECK)
   set_source_files_properties(${CMAKE_SOURCE_DIR}/src/odometry/registration.cpp

@@ -8,11 +8,11 @@ FUZZ_SECONDS ?= 60
 
 ASAN_BUILD ?= build-asan
 # ASAN_QUICK=1 leaves out the end-to-end runs (a building simulated and
-# mapped over minutes, the demo, the report in Chromium), which take about
+# mapped over minutes, the demo, the report in Chromium), which take four to
 # eight times as long instrumented; CI runs them all.
 ASAN_LONG := ^(Demo|Report|Mapper|MapVoxelizer|FlightEnds|TransitionKinds|LidarFaults)\.|^MapCli\.(PlansOn|LoopsAre|TheResultBag|WritesEvery|AnInterrupted|TheBagPath)
 ASAN_EXCLUDE := $(if $(ASAN_QUICK),-E '$(ASAN_LONG)',)
-# Seconds a test may take instrumented (the demo takes about 8 min).
+# Seconds a test may take instrumented (the demo takes about 4.5 min).
 ASAN_TEST_TIMEOUT ?= 1800
 
 .PHONY: all build setup test asan demo bench fuzz format clean

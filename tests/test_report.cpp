@@ -34,7 +34,7 @@ std::string read_file(const fs::path& p) {
 
 // building1's tour (stairs up, elevator down) mapped with the barometer
 // (support/tour_run.hpp), a route planned on the map from the start to the
-// highest place visited, and the report of all three.
+// highest floor, and the report of all three.
 struct Run {
   fs::path recording, map, plan, report;
 };
