@@ -28,7 +28,7 @@ foreach(src ${MUNES_TEST_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     MUNES_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    MUNES_REAL_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data/real"
+    MUNES_REAL_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/real"  # data/real/README.md
     MUNES_CLI="$<TARGET_FILE:munes_cli>")
   if(name STREQUAL "test_report")
     target_link_libraries(${name} PRIVATE ZLIB::ZLIB)

@@ -1,4 +1,4 @@
-// The real NYC phone trials (../shared/data/real/baro/nyc-floor-trials):
+// The real NYC phone trials (tests/data/real/baro/nyc-floor-trials):
 // leave one trial out, learn the building's floors from the others.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 TEST(BaroReal, LeaveOneOutEndFloorIsExactInAtLeast90Percent) {
   const std::string dir = std::string(MUNES_REAL_DATA_DIR) + "/baro/nyc-floor-trials";
-  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no real data at " << dir;
+  ASSERT_TRUE(std::filesystem::is_directory(dir)) << "no real data at " << dir;
   const munes::eval::BaroRealReport r = munes::eval::evaluate_baro_real(dir);
   ASSERT_EQ(r.trials.size(), 34u);
   EXPECT_GE(r.exact_share, 0.9);
