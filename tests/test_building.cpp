@@ -79,6 +79,27 @@ TEST(Building, InvalidSpecNamesTheField) {
   EXPECT_EQ(error_of(base), "");
 }
 
+// A spec's text goes into JSON (segments.json, elevators.json), which must be
+// UTF-8: bytes that are not are the spec's error, named by field.
+TEST(Building, TextThatIsNotUtf8IsRefusedByField) {
+  const std::string rest = "floors: {count: 2, height: 3.0}\nfootprint: [0, 0, 20, 10]\n";
+  EXPECT_EQ(error_of("name: caf\xe9\n" + rest),
+            "building spec test: field 'name' must be UTF-8 text");
+  EXPECT_EQ(error_of("name: t\n" + rest + "elevators:\n  - {name: \"E\xc3\", center: [5, 5]}\n"),
+            "building spec test: field 'elevators[0].name' must be UTF-8 text");
+  // Overlong forms, UTF-16 surrogates and a sequence cut short are not UTF-8 either.
+  for (const std::string bad : {"a\xc0\xaf", "a\xed\xa0\x80", "a\xe5\xa4"})
+    EXPECT_NE(error_of("name: " + bad + "\n" + rest).find("'name' must be UTF-8"),
+              std::string::npos)
+        << bad;
+  // Text in any script is fine, and a top-level field is named without a leading dot.
+  EXPECT_EQ(parse_building_yaml(
+                "name: \"Caf\xc3\xa9 \xe5\xa4\xa7\xe6\xa5\xbc \xf0\x9f\x8f\xa2\"\n" + rest, "test")
+                .name,
+            "Caf\xc3\xa9 \xe5\xa4\xa7\xe6\xa5\xbc \xf0\x9f\x8f\xa2");
+  EXPECT_EQ(error_of("name: [1, 2]\n" + rest), "building spec test: field 'name' must be text");
+}
+
 TEST(Building, StairsClimbOneStoreyInEqualRises) {
   const BuildingSpec b = building_preset("building1");
   const BuildingGeometry g = build_geometry(b);

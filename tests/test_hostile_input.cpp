@@ -105,4 +105,25 @@ TEST(HostileInput, AbsurdBuildingValuesAreNamedWithTheirRange) {
   }
 }
 
+// A name that is not UTF-8 cannot go into segments.json: it was an
+// "internal error" after run.bag and groundtruth.tum were written. It is the
+// spec's error, said before any work, and nothing is left behind.
+TEST(HostileInput, ABuildingNameThatIsNotUtf8IsTheSpecsErrorAndLeavesNothing) {
+  const std::string spec = absurd_spec("latin1.yaml", "name: building1\n", "name: caf\xe9\n");
+  const fs::path parent = work_dir() / "not-utf8";
+  fs::create_directories(parent);
+  const fs::path out = parent / "run";
+  const std::string args = "simulate --building " + spec + " --duration 2 --out " + out.string();
+  expect_one_line_error(args, "latin1.yaml': field 'name' must be UTF-8 text");
+  EXPECT_TRUE(fs::is_empty(parent)) << "no folder, no staging folder";
+  // An earlier run's folder is left as it was.
+  fs::create_directories(out);
+  std::ofstream(out / "run.bag") << "an earlier run";
+  expect_one_line_error(args, "must be UTF-8 text");
+  std::ifstream in(out / "run.bag");
+  const std::string earlier(std::istreambuf_iterator<char>(in), {});
+  EXPECT_TRUE(earlier == "an earlier run") << "run.bag replaced: " << earlier.size() << " bytes";
+  EXPECT_EQ(std::distance(fs::directory_iterator(parent), fs::directory_iterator()), 1);
+}
+
 }  // namespace

@@ -49,16 +49,15 @@ bool any_part_file(const fs::path& dir) {
 }  // namespace
 
 TEST(Interrupt, ASimulationInterruptedLeavesNothing) {
-  const fs::path out = test::scratch_dir("interrupt") / "sim";
+  const fs::path parent = test::scratch_dir("interrupt") / "sims", out = parent / "sim";
   for (int sig : {SIGINT, SIGTERM}) {
-    fs::remove_all(out);
+    fs::remove_all(parent);
+    fs::create_directories(parent);
     // The whole tour takes tens of seconds; 1.5 s is inside its scans.
     const int code =
         interrupted_run({"simulate", "-q", "--scenario", "tour", "--out", out}, sig, 1500);
     ASSERT_EQ(code, 130) << "signal " << sig;
-    for (const char* f : {"run.bag", "groundtruth.tum", "segments.json", "building.yaml"})
-      EXPECT_FALSE(fs::exists(out / f)) << f;
-    if (fs::exists(out)) EXPECT_FALSE(any_part_file(out));
+    EXPECT_TRUE(fs::is_empty(parent)) << "no folder, no staging folder";
   }
 }
 

@@ -1,6 +1,7 @@
 // Ground truth consistent with the building, barometer model, and the
 // `munes simulate` / `munes bag info` commands end to end.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -181,13 +182,19 @@ TEST(SimulateCli, WritesBagGroundTruthSegmentsAndSpec) {
   const auto j = nlohmann::json::parse(js);
   EXPECT_EQ(j["building"], "building1");
   EXPECT_FALSE(j["segments"].empty());
-  // The spec it wrote reads back.
+  // The spec it wrote reads back; a map folder inside the recording's is
+  // written with it.
   std::string spec_text;
   ASSERT_EQ(run("simulate --scenario same-floor --building " + (out / "building.yaml").string() +
-                    " --duration 2 --azimuth-step 4 -q --out " + (out / "again").string(),
+                    " --duration 2 --azimuth-step 4 -q --out " + (out / "again").string() +
+                    " --map-out " + (out / "again" / "truth").string(),
                 &spec_text),
             0)
       << spec_text;
+  EXPECT_TRUE(fs::exists(out / "again" / "segments.json"));
+  EXPECT_TRUE(fs::exists(out / "again" / "truth" / "map.pcd"));
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_NE(e.path().filename().string()[0], '.') << "a staging folder left: " << e.path();
   ASSERT_EQ(run("bag info " + (out / "run.bag").string(), &text), 0);
   EXPECT_NE(text.find("sensor_msgs/PointCloud2"), std::string::npos);
   ASSERT_EQ(run("bag info --json " + (out / "run.bag").string(), &text), 0);
@@ -219,6 +226,36 @@ TEST(SimulateCli, BadInputGetsOneLineAndNonZeroExit) {
   EXPECT_NE(text.find("no record after its '#ROSBAG V2.0' line"), std::string::npos) << text;
   EXPECT_EQ(run("--version", &text), 0);
   EXPECT_NE(text.find("munes 0."), std::string::npos);
+}
+
+// A run that fails at its end (here: the map folder's map.pcd is a folder)
+// leaves no folder, and an earlier run's folder as it was: each folder is
+// written under a hidden name and put in place when all of it is written.
+TEST(SimulateCli, AFailedRunLeavesNothingAndAnEarlierRunAsItWas) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("munes_sim_failed_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "truth" / "map.pcd");
+  const std::string args =
+      "simulate -q --scenario same-floor --duration 2 --azimuth-step 4 --map-out " +
+      (dir / "truth").string() + " --out ";
+  auto entries = [](const fs::path& p) {
+    return std::distance(fs::directory_iterator(p), fs::directory_iterator());
+  };
+  std::string text;
+  EXPECT_EQ(run(args + (dir / "new" / "run").string(), &text), 2) << text;
+  EXPECT_NE(text.find("map.pcd': a folder of that name is there"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(dir / "new")) << "the parent folder made for it is removed too";
+  fs::create_directories(dir / "old");
+  std::ofstream(dir / "old" / "run.bag") << "an earlier run";
+  EXPECT_EQ(run(args + (dir / "old").string(), &text), 2) << text;
+  std::ifstream bag(dir / "old" / "run.bag");
+  const std::string earlier(std::istreambuf_iterator<char>(bag), {});
+  EXPECT_TRUE(earlier == "an earlier run") << "run.bag replaced: " << earlier.size() << " bytes";
+  EXPECT_EQ(entries(dir / "old"), 1);
+  EXPECT_EQ(entries(dir / "truth"), 1);
+  EXPECT_EQ(entries(dir), 2) << "a staging folder left";
+  fs::remove_all(dir);
 }
 
 TEST(Route, StepsAreFollowedInOrder) {

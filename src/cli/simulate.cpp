@@ -56,10 +56,19 @@ SimulationSummary simulate_to_folder(const SimulateOptions& o) {
   const sim::BuildingSpec spec = sim::building_from_name_or_file(o.building);
   const sim::SimulationConfig cfg = to_config(o);
   if (o.out.empty()) throw InputError("--out is required");
-  io::ensure_writable_folder(o.out);
+  // Each folder is written whole or not at all; a map folder inside the
+  // recording's is staged with it.
+  io::StagedFolder out(o.out);
+  std::optional<io::StagedFolder> map_folder;
+  std::string map_dir;
+  if (!o.map_out.empty()) {
+    if (auto inside = out.staged(o.map_out))
+      map_dir = *inside;
+    else
+      map_dir = map_folder.emplace(o.map_out).dir();
+  }
   const auto t_start = std::chrono::steady_clock::now();
-  if (!o.map_out.empty()) io::ensure_writable_folder(o.map_out);
-  io::BagWriter bag(o.out + "/run.bag");
+  io::BagWriter bag(out.dir() + "/run.bag");
   sim::SimulationSink sink;
   const sim::Motion* motion = nullptr;
   std::optional<sim::TrueMapBuilder> map;
@@ -77,8 +86,7 @@ SimulationSummary simulate_to_folder(const SimulateOptions& o) {
     bag.write_pressure("/pressure", p, received);
   };
   Progress progress("simulate: scans", o.quiet);
-  // Interrupted, a simulation leaves nothing: the bag's partial file goes
-  // with its writer, the other outputs are written after the last scan.
+  // Interrupted, a simulation leaves nothing: the staging folders go.
   const InterruptScope signals;
   sink.on_progress = [&](std::size_t done, std::size_t all) {
     if (signals.requested()) throw Interrupted();
@@ -86,10 +94,13 @@ SimulationSummary simulate_to_folder(const SimulateOptions& o) {
   };
   const sim::SimulationResult r = sim::simulate(spec, cfg, sink);
   bag.close();
-  io::write_tum(o.out + "/groundtruth.tum", r.ground_truth);
-  io::write_file_atomically(o.out + "/segments.json", sim::segments_json(spec, cfg, r));
-  io::write_file_atomically(o.out + "/building.yaml", sim::building_to_yaml(spec));
-  if (map) io::write_map_folder(o.map_out, map->finish(r));
+  io::write_tum(out.dir() + "/groundtruth.tum", r.ground_truth);
+  io::write_file_atomically(out.dir() + "/segments.json", sim::segments_json(spec, cfg, r));
+  io::write_file_atomically(out.dir() + "/building.yaml", sim::building_to_yaml(spec));
+  if (map) io::write_map_folder(map_dir, map->finish(r));
+  if (map_folder) map_folder->check();  // before the recording's folder is put in place
+  out.commit();
+  if (map_folder) map_folder->commit();
   progress.finish();
   SimulationSummary s;
   s.duration = r.motion.duration;

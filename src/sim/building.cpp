@@ -29,6 +29,45 @@ std::vector<int> BuildingSpec::expand(const FloorSet& set) const {
 
 namespace {
 
+/// Whether `s` is well-formed UTF-8 (no overlong forms, surrogates or code
+/// points past U+10FFFF): a spec's text goes into JSON outputs, which must be.
+bool is_utf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // the range of the second byte
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      n = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 2;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 3;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return false;
+    }
+    if (s.size() - i <= n) return false;  // cut short
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) return false;
+    }
+    i += n + 1;
+  }
+  return true;
+}
+
+/// `key` under `path` ("" at the top).
+std::string field_of(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
 /// Reads fields with errors that name the full path of the field.
 class Reader {
  public:
@@ -50,12 +89,12 @@ class Reader {
   double number(const YAML::Node& parent, const std::string& key, const std::string& path,
                 double fallback) const {
     if (!parent[key]) return fallback;
-    return number(parent[key], path + "." + key);
+    return number(parent[key], field_of(path, key));
   }
   double positive(const YAML::Node& parent, const std::string& key, const std::string& path,
                   double fallback) const {
     const double v = number(parent, key, path, fallback);
-    if (!(v > 0)) fail(path + "." + key, "must be positive");
+    if (!(v > 0)) fail(field_of(path, key), "must be positive");
     return v;
   }
   /// A size or a rate a building can have: within [lo, hi] (`unit` for the
@@ -66,7 +105,7 @@ class Reader {
     if (!(v >= lo && v <= hi)) {
       char range[96];
       std::snprintf(range, sizeof range, "must be between %g and %g %s", lo, hi, unit);
-      fail(path + (path.empty() ? "" : ".") + key, range);
+      fail(field_of(path, key), range);
     }
     return v;
   }
@@ -80,11 +119,14 @@ class Reader {
   std::string text(const YAML::Node& parent, const std::string& key, const std::string& path,
                    const std::string& fallback) const {
     if (!parent[key]) return fallback;
+    std::string s;
     try {
-      return parent[key].as<std::string>();
+      s = parent[key].as<std::string>();
     } catch (const YAML::Exception&) {
-      fail(path + "." + key, "must be text");
+      fail(field_of(path, key), "must be text");
     }
+    if (!is_utf8(s)) fail(field_of(path, key), "must be UTF-8 text");
+    return s;
   }
   Rect rect(const YAML::Node& n, const std::string& field) const {
     if (!n || !n.IsSequence() || n.size() != 4) fail(field, "must be [x0, y0, x1, y1]");
