@@ -141,6 +141,26 @@ TEST_F(BaroCli, BadInputsAreOneLineErrorsWithExitCode2) {
   one_line_error(base + " --pressure-column other", "usable");  // all text: no samples
 }
 
+// A corrupt stamp costs its sample alone, and stderr says so as munes map
+// does (it was counted in the JSON only).
+TEST_F(BaroCli, ACorruptStampIsDroppedWithAWarning) {
+  std::string log = lift_log(false);
+  const std::size_t at = log.find("\n1020,");
+  ASSERT_NE(at, std::string::npos);
+  log.replace(at, 6, "\n9020,");  // 8000 s ahead of the samples after it
+  const std::string csv = write("stamp.csv", log);
+  ASSERT_EQ(munes("baro --csv " + csv +
+                  " --time-column t --pressure-column baro_pressure --pressure-unit kPa --json"),
+            0)
+      << err_;
+  const auto j = nlohmann::json::parse(out_);
+  EXPECT_EQ(j["samples"]["time_outliers"], 1);
+  ASSERT_EQ(j["transitions"].size(), 1u) << out_;  // the lift is still found
+  EXPECT_EQ(err_,
+            "munes: warning: pressure samples: 70 read, 67 accepted, 2 missing, 1 with a stamp "
+            "ahead of the samples after it\n");
+}
+
 TEST_F(BaroCli, BagInputGivesTheSameLift) {
   const std::string bag = (dir_ / "lift.bag").string();
   {

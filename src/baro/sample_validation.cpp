@@ -23,6 +23,13 @@ std::string SampleReport::summary() const {
   return s;
 }
 
+std::vector<std::string> SampleReport::warnings() const {
+  std::vector<std::string> out;
+  if (rejected() > 0 || clock_jumps > 0) out.push_back("pressure samples: " + summary());
+  out.insert(out.end(), events.begin(), events.end());
+  return out;
+}
+
 namespace {
 
 bool jumps(const PressureSample& a, const PressureSample& b, const SampleValidationParams& p) {

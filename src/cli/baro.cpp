@@ -80,8 +80,8 @@ int run_baro(const BaroCommandOptions& o) {
   baro::SampleReport report;
   const std::vector<PressureSample> samples = read_input(o, report, options.scan_cues);
   const baro::BaroResult result = baro::process_pressure(samples, options, report);
-  for (const std::string& e : result.samples.events)
-    std::fprintf(stderr, "munes: warning: %s\n", e.c_str());
+  for (const std::string& w : result.samples.warnings())  // as munes map warns
+    std::fprintf(stderr, "munes: warning: %s\n", w.c_str());
   if (o.json || !o.out.empty()) {
     const std::string text = baro::result_json(result).dump(2) + "\n";
     if (o.out.empty())

@@ -59,6 +59,9 @@ struct SampleReport {
   }
   /// One line such as "93 read, 92 accepted, 1 spike".
   std::string summary() const;
+  /// The warnings a command prints on stderr: "pressure samples: " and the
+  /// summary when a sample was dropped or a clock step undone, then the events.
+  std::vector<std::string> warnings() const;
 };
 
 /// Returns the samples that pass, in order; adds the counts to `report`
