@@ -1,9 +1,11 @@
 // `munes eval paper --table 1` (the paper's Table 1 beside munes' figures)
 // and `munes eval map` (maps of simulated runs against their ground truth).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "mount.hpp"
@@ -22,36 +24,65 @@ void check_common(int seeds, double azimuth_step_deg) {
     throw InputError("--azimuth-step must be between 0.1 and 10 degrees");
 }
 
+// "revisits closed 9/9, loops accepted 150 (0 false); position 120 (0 false) closing 9, ..."
+std::string detector_text(const eval::DetectorMetrics& d) {
+  using std::to_string;
+  std::string s = "revisits closed " + to_string(d.revisits_closed) + "/" + to_string(d.revisits) +
+                  ", loops accepted " + to_string(d.accepted) + " (" + to_string(d.false_accepted) +
+                  " false)";
+  const char* separator = "; ";
+  for (const auto& [source, m] : d.by_source) {
+    s += separator + source + " " + to_string(m.accepted) + " (" + to_string(m.false_accepted) +
+         " false) closing " + to_string(m.revisits_closed);
+    separator = ", ";
+  }
+  return s;
+}
+
+// The detector's counts as JSON keys, in all and per source.
+nlohmann::json detector_json(const eval::DetectorMetrics& d) {
+  nlohmann::json sources = nlohmann::json::object();
+  for (const auto& [source, m] : d.by_source)
+    sources[source] = {{"accepted", m.accepted},
+                       {"false_accepted", m.false_accepted},
+                       {"revisits_closed", m.revisits_closed}};
+  return {{"loops_accepted", d.accepted},
+          {"false_loops_accepted", d.false_accepted},
+          {"revisits", d.revisits},
+          {"revisits_closed", d.revisits_closed},
+          {"loops_by_source", sources}};
+}
+
 void print_progress(const eval::MappingRunMetrics& m) {
-  if (std::isfinite(m.ate_without_loops_m))
-    std::fprintf(stderr, "%s %s seed %llu: ATE %.3f m with loops, %.3f m without\n",
+  if (m.munes.loops_closed)
+    std::fprintf(stderr, "%s %s seed %llu: ATE %.3f m with loops, %.3f m without; %s\n",
                  m.building.c_str(), m.scenario.c_str(), static_cast<unsigned long long>(m.seed),
-                 m.munes.ate_m, m.ate_without_loops_m);
-  std::fprintf(stderr,
-               "%s %s seed %llu: %.0f s, elevation err %.3f m (LiDAR only %.3f m), ATE %.3f m "
-               "(%.3f m), floors %zu%s, tilt %.3f deg, ground std %.3f m, loops %zu (%zu false), "
-               "%.1f s\n",
-               m.building.c_str(), m.scenario.c_str(), static_cast<unsigned long long>(m.seed),
-               m.duration_s, m.munes.elevation_error_m, m.lidar_only.elevation_error_m,
-               m.munes.ate_m, m.lidar_only.ate_m, m.munes.floors,
-               m.munes.floors_match ? "" : " (labels wrong)", m.munes.max_tilt_deg,
-               m.munes.max_ground_std_m, m.munes.loops_accepted, m.munes.false_loops_accepted,
-               m.wall_s);
+                 m.munes.ate_m, m.ate_without_loops_m, detector_text(m.munes.loops).c_str());
+  std::fprintf(
+      stderr,
+      "%s %s seed %llu: %.0f s, elevation err %.3f m (LiDAR only %.3f m), ATE %.3f m "
+      "(%.3f m), floors %zu%s, tilt %.3f deg, ground std %.3f m, loops %zu (%zu false), "
+      "%.1f s\n",
+      m.building.c_str(), m.scenario.c_str(), static_cast<unsigned long long>(m.seed), m.duration_s,
+      m.munes.elevation_error_m, m.lidar_only.elevation_error_m, m.munes.ate_m, m.lidar_only.ate_m,
+      m.munes.floors, m.munes.floors_match ? "" : " (labels wrong)", m.munes.max_tilt_deg,
+      m.munes.max_ground_std_m, m.munes.loops.accepted, m.munes.loops.false_accepted, m.wall_s);
 }
 
 nlohmann::json run_json(const eval::MappingRunMetrics& r) {
   auto metrics = [](const eval::MapMetrics& m) {
-    return nlohmann::json{{"elevation_error_m", m.elevation_error_m},
-                          {"ate_m", m.ate_m},
-                          {"floor_altitude_error_m", number(m.floor_altitude_error_m)},
-                          {"tilt_deg", m.max_tilt_deg},
-                          {"ground_std_m", m.max_ground_std_m},
-                          {"floors", m.floors},
-                          {"floors_match", m.floors_match},
-                          {"transitions", m.transitions},
-                          {"elevators", m.elevators},
-                          {"loops_accepted", m.loops_accepted},
-                          {"false_loops_accepted", m.false_loops_accepted}};
+    nlohmann::json j{{"elevation_error_m", m.elevation_error_m},
+                     {"ate_m", m.ate_m},
+                     {"floor_altitude_error_m", number(m.floor_altitude_error_m)},
+                     {"tilt_deg", m.max_tilt_deg},
+                     {"ground_std_m", m.max_ground_std_m},
+                     {"floors", m.floors},
+                     {"floors_match", m.floors_match},
+                     {"transitions", m.transitions},
+                     {"elevators", m.elevators},
+                     {"loops_closed", m.loops_closed}};
+    j.update(detector_json(m.loops));
+    return j;
   };
   return {{"building", r.building},
           {"scenario", r.scenario},
@@ -61,6 +92,46 @@ nlohmann::json run_json(const eval::MappingRunMetrics& r) {
           {"lidar_only", metrics(r.lidar_only)},
           {"ate_without_loops_m", number(r.ate_without_loops_m)},
           {"wall_s", r.wall_s}};
+}
+
+// Each building's runs with loops closed: the detector's counts summed, the
+// worst ATE with loops and without.
+struct LoopSummary {
+  std::string building;
+  std::size_t runs = 0;
+  eval::DetectorMetrics loops;
+  double worst_ate_m = 0, worst_ate_without_loops_m = 0;
+};
+
+std::vector<LoopSummary> loop_summaries(const std::vector<std::string>& buildings,
+                                        const std::vector<eval::MappingRunMetrics>& runs) {
+  std::vector<LoopSummary> out;
+  for (const std::string& b : buildings) {
+    LoopSummary s{b};
+    for (const auto& r : runs)
+      if (r.building == b && r.munes.loops_closed) {
+        ++s.runs, s.loops += r.munes.loops;
+        s.worst_ate_m = std::max(s.worst_ate_m, r.munes.ate_m);
+        s.worst_ate_without_loops_m = std::max(s.worst_ate_without_loops_m, r.ate_without_loops_m);
+      }
+    if (s.runs) out.push_back(s);
+  }
+  return out;
+}
+
+void print_summary(std::FILE* to, const LoopSummary& s) {
+  std::fprintf(to, "%s, %zu run%s with loops: %s; ATE worst %.3f m with loops, %.3f m without\n",
+               s.building.c_str(), s.runs, s.runs == 1 ? "" : "s", detector_text(s.loops).c_str(),
+               s.worst_ate_m, s.worst_ate_without_loops_m);
+}
+
+nlohmann::json summary_json(const LoopSummary& s) {
+  nlohmann::json j{{"building", s.building},
+                   {"runs", s.runs},
+                   {"ate_worst_m", s.worst_ate_m},
+                   {"ate_worst_without_loops_m", s.worst_ate_without_loops_m}};
+  j.update(detector_json(s.loops));
+  return j;
 }
 
 struct PaperRow {
@@ -208,9 +279,16 @@ int run_eval_map(const EvalMapOptions& o) {
   options.mapping.loops.enabled = o.loops;
   if (!o.quiet) options.on_run = print_progress;
   const std::vector<eval::MappingRunMetrics> runs = eval::evaluate_mapping(options);
+  const std::vector<LoopSummary> summaries = loop_summaries(o.buildings, runs);
   if (o.json) {
-    nlohmann::json j = {{"format", "munes.eval-map/1"}, {"runs", nlohmann::json::array()}};
+    nlohmann::json j = {{"format", "munes.eval-map/1"},
+                        {"runs", nlohmann::json::array()},
+                        {"loops_by_building", nlohmann::json::array()}};
     for (const auto& r : runs) j["runs"].push_back(run_json(r));
+    for (const LoopSummary& s : summaries) {
+      j["loops_by_building"].push_back(summary_json(s));
+      if (!o.quiet) print_summary(stderr, s);
+    }
     std::printf("%s\n", j.dump(2).c_str());
     return kOk;
   }
@@ -244,6 +322,12 @@ int run_eval_map(const EvalMapOptions& o) {
       "ATE: RMSE over every scan, SE(3) aligned; elev err: Table 1's elevation error, mean "
       "/ max; floor alt: worst |mapped - true| floor altitude (* some run's floor labels "
       "wrong); tilt: worst angle between two floors; ground std: worst floor's spread\n");
+  for (const LoopSummary& s : summaries) print_summary(stdout, s);
+  if (!summaries.empty())
+    std::printf(
+        "revisits: stretches of 3 s or more back within 2 m of a place of the floor left 30 s or "
+        "more before (truth); closed: a true loop accepted in one; false: keyframes truly more "
+        "than 2 m apart or on two floors\n");
   return kOk;
 }
 

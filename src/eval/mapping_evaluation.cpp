@@ -9,7 +9,6 @@
 #include <map>
 #include <mutex>
 
-#include "munes/eval/loop_evaluation.hpp"
 #include "munes/eval/trajectory_metrics.hpp"
 #include "munes/mapping/map_assembly.hpp"
 #include "munes/sim/building.hpp"
@@ -55,9 +54,8 @@ MapMetrics map_metrics(const mapping::MapResult& result, const sim::BuildingSpec
   m.floors = f.floors.size();
   m.transitions = f.transitions.size();
   m.elevators = f.elevators.size();
-  const AcceptedLoops loops = accepted_loops(result, run);
-  m.loops_accepted = loops.accepted;
-  m.false_loops_accepted = loops.false_accepted;
+  m.loops_closed = f.loops.has_value();
+  m.loops = detector_metrics(result, run);
 
   // Table 1's elevation error.
   const auto& segments = run.motion.segments;

@@ -4,6 +4,7 @@
 // without floor labels, and its time per query.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,13 +32,41 @@ LoopDetectionMetrics loop_metrics(const mapping::MapResult& result,
                                   const mapping::LoopClosureConfig& config,
                                   double true_radius_m = 2.0);
 
-/// The loops a map accepted into its graph (result.folder.loops), and
-/// those whose keyframes do not truly stand within `true_radius_m` on one floor.
-struct AcceptedLoops {
-  std::size_t accepted = 0, false_accepted = 0;
+/// What makes a revisit (issue 33): a stretch of at least `min_duration_s`
+/// in which the true sensor is on a floor (a "floor" segment of the run, not
+/// inside a floor change) and within `radius_m` horizontally of a place of
+/// the same floor (less than a metre apart in height) where it was at least
+/// `min_age_s` before and which it left since (went more than `radius_m`
+/// from it: standing still is no revisit). The truth is sampled at `rate_hz`.
+struct RevisitRule {
+  double radius_m = 2.0, min_age_s = 30.0, min_duration_s = 3.0, rate_hz = 10.0;
 };
-AcceptedLoops accepted_loops(const mapping::MapResult& result, const sim::SimulationResult& run,
-                             double true_radius_m = 2.0);
+/// One revisit: the samples [t_start, t_end) revisit a place (absolute
+/// stamps, as run.ground_truth's) on `floor`.
+struct Revisit {
+  double t_start = 0, t_end = 0;
+  int floor = 0;
+};
+/// A run's revisits in time order.
+std::vector<Revisit> find_revisits(const sim::SimulationResult& run, const RevisitRule& rule = {});
+
+/// The whole detector on one run or many: the loops it accepted into the
+/// graph (result.folder.loops), those whose keyframes do not truly stand
+/// within the rule's radius on one floor, and the revisits it closed (a true
+/// loop accepted whose query falls in the revisit).
+struct LoopSourceMetrics {
+  std::size_t accepted = 0, false_accepted = 0, revisits_closed = 0;
+};
+struct DetectorMetrics : LoopSourceMetrics {
+  std::size_t revisits = 0;
+  /// By io::MapLoop::source ("position", "scan_context"; both always present):
+  /// a revisit closed by loops of both sources counts for each.
+  std::map<std::string, LoopSourceMetrics> by_source;
+  DetectorMetrics& operator+=(const DetectorMetrics& other);
+};
+/// `result` without loops (loop closure off) has none accepted and no revisit closed.
+DetectorMetrics detector_metrics(const mapping::MapResult& result, const sim::SimulationResult& run,
+                                 const RevisitRule& rule = {});
 
 struct LoopRunMetrics {
   std::string building;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "munes/eval/loop_evaluation.hpp"
 #include "munes/mapping/mapper.hpp"
 #include "munes/sim/simulate.hpp"
 
@@ -26,10 +27,12 @@ struct MapMetrics {
   double max_tilt_deg = 0;      ///< largest angle between two floors' ground planes
   double max_ground_std_m = 0;  ///< largest floor's ground-point spread about its plane
   std::size_t floors = 0, transitions = 0, elevators = 0;
-  bool floors_match = true;  ///< the map's floor labels are the floors visited
-  /// Loops accepted into the graph (when loops were closed), and those of
-  /// them whose keyframes truly stand more than 2 m apart or on two floors.
-  std::size_t loops_accepted = 0, false_loops_accepted = 0;
+  bool floors_match = true;   ///< the map's floor labels are the floors visited
+  bool loops_closed = false;  ///< the map was made with loop closure on
+  /// The run's revisits, and with loops closed the loops accepted into the
+  /// graph, the false ones (keyframes truly more than 2 m apart or on two
+  /// floors) and the revisits closed, in all and per source.
+  DetectorMetrics loops;
 };
 
 struct MappingRunMetrics {
