@@ -85,17 +85,18 @@ void BM_LoopQuery(benchmark::State& state) {
         Eigen::AngleAxisf(0.37f * k, Eigen::Vector3f::UnitZ()).toRotationMatrix();
     std::vector<LevelPoint> pts;
     for (const LevelPoint& p : c[k % c.size()]) pts.push_back(turn * p);
-    detector.add_and_query(id++, t, t, 1, munes::loop::make_scan_context(pts, 0.75),
-                           munes::loop::make_wall_image(pts, 0.75));
+    detector.add(
+        {id++, t, t, 1, Eigen::Vector2d(k, 0), 0.0},
+        {munes::loop::make_scan_context(pts, 0.75), munes::loop::make_wall_image(pts, 0.75)});
   }
   t += 1000;  // every one of them outside the exclusion window
   std::size_t i = 0, found = 0;
   for (auto _ : state) {
     t += 1;
     const auto& cloud = c[i++ % kHotClouds];
-    const auto candidate =
-        detector.add_and_query(id++, t, t, 1, munes::loop::make_scan_context(cloud, 0.75),
-                               munes::loop::make_wall_image(cloud, 0.75));
+    const auto candidate = detector.add_and_query(
+        {id++, t, t, 1, Eigen::Vector2d(-1000.0, 0), 0.0},
+        {munes::loop::make_scan_context(cloud, 0.75), munes::loop::make_wall_image(cloud, 0.75)});
     found += candidate.has_value();
   }
   state.counters["found"] = static_cast<double>(found) / state.iterations();

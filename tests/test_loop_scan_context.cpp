@@ -8,6 +8,7 @@
 #include <random>
 
 #include "munes/loop/loop_detector.hpp"
+#include "support/random_panels.hpp"
 
 using namespace munes::loop;
 
@@ -17,21 +18,7 @@ constexpr double kSensorHeight = 0.75;
 
 // A place: 12 vertical wall panels within 15 m of its centre, world frame.
 std::vector<Eigen::Vector3f> place_points(std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Eigen::Vector3f> pts;
-  for (int w = 0; w < 12; ++w) {
-    const double r = 2 + 13 * u(rng), a = 2 * M_PI * u(rng), facing = 2 * M_PI * u(rng);
-    const double length = 1 + 5 * u(rng), height = 0.5 + 2.5 * u(rng);
-    const Eigen::Vector2d c(r * std::cos(a), r * std::sin(a)),
-        d(std::cos(facing), std::sin(facing));
-    for (double s = -length / 2; s <= length / 2; s += 0.1)
-      for (double h = 0; h <= height; h += 0.1) {
-        const Eigen::Vector2d p = c + s * d;
-        pts.emplace_back(p.x(), p.y(), h);
-      }
-  }
-  return pts;
+  return munes::test::random_panels(seed);
 }
 
 // The place seen from (x, y) at heading yaw: levelled sensor frame.
@@ -97,9 +84,9 @@ struct Stream {
     std::vector<std::size_t> ids;
     for (int k = 0; k < n; ++k) {
       const std::vector<LevelPoint> pts = seen_from(place_points(place), 0.5 * k - 2, 0, 0.1 * k);
-      found.push_back(detector.add_and_query(next, t, path, label,
-                                             make_scan_context(pts, kSensorHeight),
-                                             make_wall_image(pts, kSensorHeight)));
+      const LoopKeyframe key{next, t, path, label, Eigen::Vector2d(1000.0 * next, 0), 0.0};
+      found.push_back(detector.add_and_query(
+          key, {make_scan_context(pts, kSensorHeight), make_wall_image(pts, kSensorHeight)}));
       ids.push_back(next++);
       t += 1, path += 0.5;
     }

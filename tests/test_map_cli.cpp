@@ -328,18 +328,18 @@ TEST(MapCli, AnUnreadableMessageIsSkippedAndCounted) {
 
 }  // namespace
 
-TEST(MapCli, LoopsAreSearchedPerFloorAndOnlyTrueOnesAccepted) {
-  const fs::path out = work_dir() / "map_loops";
-  const auto r =
-      test::run_cli("map -q --loops --bag " + tour().bag().string() + " --out " + out.string() +
-                    " --start-floor 1 --initial-pose " + test::initial_pose(tour().groundtruth()));
-  ASSERT_EQ(r.code, 0) << r.out;
-  std::ifstream in(out / "loops.json");
+TEST(MapCli, LoopsAreOnByDefaultAndOnlyTrueOnesAccepted) {
+  // The shared tour's map was made with the defaults: loops on.
+  std::ifstream in(tour().map() / "loops.json");
+  ASSERT_TRUE(in) << "no loops.json with the defaults";
   const nlohmann::json loops = nlohmann::json::parse(in);
-  EXPECT_EQ(loops["format"], "munes.loops/1");
+  EXPECT_EQ(loops["format"], "munes.loops/2");
   const Trajectory truth(io::read_tum(tour().groundtruth().string()));
   int accepted = 0;
   for (const auto& l : loops["loops"]) {
+    const std::string source = l["source"].get<std::string>();
+    EXPECT_TRUE(source == "position" || source == "scan_context") << l.dump();
+    EXPECT_GT(l["search_radius_m"].get<double>(), 0.0) << l.dump();
     if (!l["accepted"].get<bool>()) continue;
     ++accepted;
     const Eigen::Vector3d a = truth.pose_at(l["t_query_s"].get<double>()).position;
@@ -348,11 +348,23 @@ TEST(MapCli, LoopsAreSearchedPerFloorAndOnlyTrueOnesAccepted) {
     EXPECT_LT(std::abs(a.z() - b.z()), 1.0) << l.dump();   // on the same floor
   }
   EXPECT_GT(accepted, 5);  // building1's tour walks its floors twice
-  // The loops leave the map at least as close to the truth as without them.
+  const nlohmann::json summary = read_json(tour().map() / "summary.json");
+  EXPECT_TRUE(summary["loops"]["enabled"].get<bool>());
+  EXPECT_EQ(summary["loops"]["accepted"].get<int>(), accepted);
+
+  // --no-loops: none searched, and the loops leave the map at least as close
+  // to the truth as without them.
+  const fs::path out = work_dir() / "map_no_loops";
+  const auto r =
+      test::run_cli("map -q --no-loops --bag " + tour().bag().string() + " --out " + out.string() +
+                    " --start-floor 1 --initial-pose " + test::initial_pose(tour().groundtruth()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_FALSE(fs::exists(out / "loops.json"));
+  EXPECT_FALSE(read_json(out / "summary.json")["loops"]["enabled"].get<bool>());
   const auto ate = [&](const fs::path& map) {
     const auto e = test::run_cli("eval traj --json --gt " + tour().groundtruth().string() +
                                  " --est " + (map / "trajectory.tum").string());
     return nlohmann::json::parse(e.out)["ate"]["rmse_m"].get<double>();
   };
-  EXPECT_LE(ate(out), ate(tour().map()) + 0.005);
+  EXPECT_LE(ate(tour().map()), ate(out) + 0.005);
 }

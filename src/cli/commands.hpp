@@ -168,7 +168,7 @@ struct MapOptions {
   std::string scan_topic = "/velodyne_points";
   std::string pressure_topic = "/pressure";
   bool no_pressure = false;
-  bool loops = false;
+  bool no_loops = false;         ///< loop closure is on unless this or the config says no
   bool no_floor_labels = false;  ///< loop search among all keyframes (Table 2's ablation)
   bool force = false;
   std::string out_bag;  ///< also the result as a ROS1 bag (io/result_bag.hpp)
@@ -199,7 +199,7 @@ struct EvalMapOptions {
   unsigned long long first_seed = 1;
   double azimuth_step_deg = 0.2;
   std::vector<double> mount{0, 0, 0.75, 0, 0, 0};
-  bool loops = false;
+  bool loops = true;  ///< loop closure (--no-loops or the config turns it off)
   bool json = false;
   bool quiet = false;
   config::Parameters params;

@@ -122,10 +122,15 @@ void print_summary(const io::MapFolder& map, const MappedRecording& run,
   for (const eval::ElevatorCheck& e : ev.elevators)
     if (e.ridden && e.error_m >= 0)
       std::printf(" (%s within %.2f m of the truth)", e.id.c_str(), e.error_m);
-  std::printf("\nloop closure: %s\n",
-              run.result.summary.loops_accepted > 0
-                  ? (std::to_string(run.result.summary.loops_accepted) + " loops accepted").c_str()
-                  : "off (munes map --loops)");
+  const mapping::MappingSummary& s = run.result.summary;
+  if (map.loops)
+    std::printf(
+        "\nloop closure: %zu loops accepted (%zu by position, %zu by Scan Context) of %zu "
+        "candidates\n",
+        s.loops_accepted, s.loops_accepted_by_position,
+        s.loops_accepted - s.loops_accepted_by_position, s.loop_candidates);
+  else
+    std::printf("\nloop closure: off\n");
   std::printf("trajectory: ATE %.3f m RMSE over %zu poses, RPE %.2f %% over 10 m\n",
               ev.trajectory.ate.rmse_m, ev.trajectory.ate.pairs,
               ev.trajectory.rpe.translation_percent);
@@ -203,7 +208,8 @@ int run_demo(const DemoOptions& d) {
                          {"result_bag", d.out + "/result.bag"},
                          {"report", report.out},
                          {"ate_m", ev.trajectory.ate.rmse_m},
-                         {"floor_altitude_error_m", ev.max_floor_altitude_error_m}};
+                         {"floor_altitude_error_m", ev.max_floor_altitude_error_m},
+                         {"loops_accepted", run.result.summary.loops_accepted}};
   for (const PlannedRoute& r : routes)
     summary["routes"].push_back(
         {{"name", r.name}, {"file", r.file}, {"time_s", r.time_s}, {"rides", r.rides}});

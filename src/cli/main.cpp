@@ -74,11 +74,13 @@ int main(int argc, char** argv) {
 
   // munes simulate
   SimulateOptions sim;
-  auto* simulate = app.add_subcommand("simulate", "simulate a recording (ROS1 bag) with ground truth");
+  auto* simulate =
+      app.add_subcommand("simulate", "simulate a recording (ROS1 bag) with ground truth");
   simulate->add_option("--scenario", sim.scenario, "stairs | elevator | same-floor | tour")
       ->capture_default_str();
   simulate->add_option("--route", sim.route, "YAML route (start and steps) instead of a scenario");
-  simulate->add_option("--building", sim.building, "preset (building1, tower5, campus) or YAML spec")
+  simulate
+      ->add_option("--building", sim.building, "preset (building1, tower5, campus) or YAML spec")
       ->capture_default_str();
   simulate->add_option("--seed", sim.seed, "random seed")->capture_default_str();
   simulate->add_option("--duration", sim.duration, "stretch or cut the run to this length [s]");
@@ -86,17 +88,20 @@ int main(int argc, char** argv) {
   simulate->add_flag("--clean", sim.clean, "barometer without drift, zone offsets or transients");
   simulate->add_option("--azimuth-step", sim.azimuth_step_deg, "LiDAR azimuth step [deg]")
       ->capture_default_str();
-  simulate->add_option("--lidar-rate", sim.lidar_rate_hz, "LiDAR rotation rate [Hz]")->capture_default_str();
+  simulate->add_option("--lidar-rate", sim.lidar_rate_hz, "LiDAR rotation rate [Hz]")
+      ->capture_default_str();
   simulate->add_option("--range-noise", sim.range_noise_m, "LiDAR range noise sigma [m]")
       ->capture_default_str();
-  simulate->add_option("--baro-rate", sim.baro_rate_hz, "barometer rate [Hz]")->capture_default_str();
+  simulate->add_option("--baro-rate", sim.baro_rate_hz, "barometer rate [Hz]")
+      ->capture_default_str();
   simulate->add_option("--baro-noise", sim.baro_noise_pa, "barometer white noise sigma [Pa]")
       ->capture_default_str();
   simulate->add_option("--mount", sim.mount, "LiDAR on the robot: x y z [m] roll pitch yaw [deg]")
       ->expected(6)
       ->delimiter(',');
-  simulate->add_option("--map-out", sim.map_out,
-                       "also write a map folder (map.pcd, ground.pcd, ...) built at the true poses");
+  simulate->add_option(
+      "--map-out", sim.map_out,
+      "also write a map folder (map.pcd, ground.pcd, ...) built at the true poses");
   simulate->add_option("--fault", sim.faults,
                        "a sensor fault (repeatable), times in s from the start: baro-none, "
                        "baro-dropout:T0:T1, baro-stuck:T0:T1, baro-front:HPA_PER_H, "
@@ -164,9 +169,11 @@ int main(int argc, char** argv) {
       baro_cmd->add_option("--bag", baro.bag, "ROS1 bag with sensor_msgs/FluidPressure");
   baro_csv->excludes(baro_bag);
   baro_cmd->add_option("--pressure-topic", baro.pressure_topic, "bag topic")->capture_default_str();
-  baro_cmd->add_option("--scan-topic", baro.scan_topic, "LiDAR topic for the stairs-or-elevator cues")
+  baro_cmd
+      ->add_option("--scan-topic", baro.scan_topic, "LiDAR topic for the stairs-or-elevator cues")
       ->capture_default_str();
-  baro_cmd->add_flag("--no-lidar", baro.no_lidar, "tell stairs from elevators by vertical speed only");
+  baro_cmd->add_flag("--no-lidar", baro.no_lidar,
+                     "tell stairs from elevators by vertical speed only");
   baro_cmd->add_option("--time-column", baro.time_column, "CSV column: seconds or ISO-8601")
       ->capture_default_str();
   baro_cmd->add_option("--pressure-column", baro.pressure_column, "CSV pressure column")
@@ -189,9 +196,11 @@ int main(int argc, char** argv) {
   EvalBaroSimOptions eval_baro;
   auto* baro_sim = eval->add_subcommand(
       "baro", "floor labels and transitions from the barometer on simulated scenarios");
-  baro_sim->add_option("--buildings", eval_baro.buildings, "building presets")->capture_default_str();
+  baro_sim->add_option("--buildings", eval_baro.buildings, "building presets")
+      ->capture_default_str();
   baro_sim->add_option("--scenarios", eval_baro.scenarios, "scenarios")->capture_default_str();
-  baro_sim->add_option("--seeds", eval_baro.seeds, "trials per scenario (seeds 1..N)")->capture_default_str();
+  baro_sim->add_option("--seeds", eval_baro.seeds, "trials per scenario (seeds 1..N)")
+      ->capture_default_str();
   baro_sim->add_flag("--clean", eval_baro.clean, "barometer without systematic effects");
   baro_sim->add_flag("--json", eval_baro.json, "print JSON");
   baro_sim->callback([&] { code = run_eval_baro_sim(eval_baro); });
@@ -242,7 +251,8 @@ int main(int argc, char** argv) {
   };
   PlanOptions plan;
   plan.nav = navigation_options(params);
-  auto* plan_cmd = app.add_subcommand("plan", "fastest route between two places, by elevator or stairs");
+  auto* plan_cmd =
+      app.add_subcommand("plan", "fastest route between two places, by elevator or stairs");
   add_navigation(plan_cmd, plan.nav);
   plan_cmd->add_option("--from", plan.from, "start F:x,y")->required();
   plan_cmd->add_option("--to", plan.to, "goal F:x,y")->required();
@@ -270,17 +280,24 @@ int main(int argc, char** argv) {
 
   EvalMapOptions eval_map = eval_map_options(params);
   auto* emap = eval->add_subcommand("map", "map simulated runs and compare with the ground truth");
-  emap->add_option("--buildings", eval_map.buildings, "presets or YAML specs")->capture_default_str();
+  emap->add_option("--buildings", eval_map.buildings, "presets or YAML specs")
+      ->capture_default_str();
   emap->add_option("--scenarios", eval_map.scenarios, "stairs elevator same-floor tour")
       ->capture_default_str();
-  emap->add_option("--seeds", eval_map.seeds, "runs per building and scenario")->capture_default_str();
-  emap->add_option("--first-seed", eval_map.first_seed, "seed of the first run")->capture_default_str();
+  emap->add_option("--seeds", eval_map.seeds, "runs per building and scenario")
+      ->capture_default_str();
+  emap->add_option("--first-seed", eval_map.first_seed, "seed of the first run")
+      ->capture_default_str();
   emap->add_option("--azimuth-step", eval_map.azimuth_step_deg, "LiDAR azimuth step [deg]")
       ->capture_default_str();
-  emap->add_option("--mount", eval_map.mount, "sensor pose on the robot: x y z [m] roll pitch yaw [deg]")
+  emap->add_option("--mount", eval_map.mount,
+                   "sensor pose on the robot: x y z [m] roll pitch yaw [deg]")
       ->expected(6)
       ->delimiter(',');
-  emap->add_flag("--loops", eval_map.loops, "close loops (Scan Context per floor)");
+  emap->add_flag_callback(
+      "--no-loops", [&] { eval_map.loops = false; },
+      "no loop closure (on by default: by position and Scan Context per floor)");
+  emap->add_flag("--loops", eval_map.loops, "loop closure, the default (kept for scripts)");
   emap->add_flag("--json", eval_map.json, "print JSON (every run)");
   emap->add_flag("-q,--quiet", eval_map.quiet, "no progress lines");
   add_config(emap);
@@ -314,16 +331,22 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--pressure-topic", map.pressure_topic, "FluidPressure topic")
       ->capture_default_str();
   map_cmd->add_flag("--no-pressure", map.no_pressure, "ignore the barometer (LiDAR only)");
-  map_cmd->add_flag("--loops", map.loops, "close loops (Scan Context per floor, loops.json)");
+  map_cmd->add_flag("--no-loops", map.no_loops,
+                    "no loop closure (on by default: by position and Scan Context per floor, "
+                    "loops.json)");
+  map_cmd->add_flag_callback(
+      "--loops", [&] { map.no_loops = false; }, "loop closure, the default (kept for scripts)");
   map_cmd->add_flag("--no-floor-labels", map.no_floor_labels,
                     "search loops among all keyframes, not only those of the same floor");
   map_cmd->add_flag("--force", map.force, "write into an existing, non-empty folder");
   map_cmd->add_option("--out-bag", map.out_bag,
                       "also write the result as a ROS1 bag for RViz (map, path, floor, objects)");
-  map_cmd->add_option("--start-floor", map.start_floor, "label of the floor the recording starts on")
+  map_cmd
+      ->add_option("--start-floor", map.start_floor, "label of the floor the recording starts on")
       ->capture_default_str();
-  map_cmd->add_option("--initial-pose", map.initial_pose,
-                      "the first scan's sensor pose in the map frame: x,y,z [m],roll,pitch,yaw [deg]")
+  map_cmd
+      ->add_option("--initial-pose", map.initial_pose,
+                   "the first scan's sensor pose in the map frame: x,y,z [m],roll,pitch,yaw [deg]")
       ->expected(6)
       ->delimiter(',');
   map_cmd->add_option("--truth", map.truth_dir,

@@ -76,8 +76,13 @@ nlohmann::json summary_json(const mapping::MapResult& r, double wall_s, double r
             {"heading", s.factors.heading},
             {"loop", s.factors.loop}}},
           {"loops",
-           {{"candidates", s.loop_candidates},
+           {{"enabled", r.folder.loops.has_value()},
+            {"queries", s.loop_queries},
+            {"candidates", s.loop_candidates},
             {"accepted", s.loops_accepted},
+            {"accepted_by_source",
+             {{"position", s.loops_accepted_by_position},
+              {"scan_context", s.loops_accepted - s.loops_accepted_by_position}}},
             {"query_ms_median", s.loop_query_ms}}},
           {"optimisation",
            {{"iterations", s.optimisation.iterations},
@@ -98,7 +103,7 @@ nlohmann::json summary_json(const mapping::MapResult& r, double wall_s, double r
 mapping::MappingConfig mapping_config(const MapOptions& o) {
   mapping::MappingConfig config = o.params.mapping;
   config.use_pressure = !o.no_pressure;
-  config.loops.enabled = o.loops;
+  if (o.no_loops) config.loops.enabled = false;
   config.loops.detector.use_floor_labels = !o.no_floor_labels;
   config.baro.start_floor = o.start_floor;
   if (!o.initial_pose.empty())

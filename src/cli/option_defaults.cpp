@@ -11,7 +11,6 @@ MapOptions map_options(const config::Parameters& p) {
   MapOptions o;
   o.params = p;
   o.no_pressure = !p.mapping.use_pressure;
-  o.loops = p.mapping.loops.enabled;
   o.no_floor_labels = !p.mapping.loops.detector.use_floor_labels;
   o.start_floor = p.mapping.baro.start_floor;
   return o;

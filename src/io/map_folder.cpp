@@ -139,7 +139,7 @@ std::vector<MapAltitude> read_altitude(const std::string& path) {
 }
 
 constexpr const char* kFloorsFormat = "munes.floors/1";
-constexpr const char* kLoopsFormat = "munes.loops/1";
+constexpr const char* kLoopsFormat = "munes.loops/2";
 
 }  // namespace
 
@@ -206,6 +206,8 @@ void write_map_folder(const std::string& dir, const MapFolder& m) {
     for (const MapLoop& l : *m.loops)
       lo.push_back({{"t_query_s", l.t_query},
                     {"t_match_s", l.t_match},
+                    {"source", l.source},
+                    {"search_radius_m", l.search_radius_m},
                     {"distance", l.distance},
                     {"fitness", l.fitness},
                     {"rms_m", l.rms_m},

@@ -1,19 +1,32 @@
 #include "munes/loop/loop_detector.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <nanoflann.hpp>
 
 namespace munes::loop {
+
+const char* to_string(CandidateSource source) {
+  return source == CandidateSource::kPosition ? "position" : "scan_context";
+}
+
+LoopDescriptor make_loop_descriptor(const std::vector<LevelPoint>& points, double floor_below_m,
+                                    const ScanContextConfig& context,
+                                    const WallImageConfig& walls) {
+  return {make_scan_context(points, floor_below_m, context),
+          make_wall_image(points, floor_below_m, walls)};
+}
 
 // One floor's ring keys. nanoflann's dynamic index adds points without a
 // rebuild (a log-structured forest of static trees).
 struct LoopDetector::Tree {
   struct Dataset {
-    const std::vector<ScanContext>* contexts = nullptr;
-    std::vector<std::size_t> members;  ///< positions in contexts, in the order added
+    const std::vector<LoopDescriptor>* descriptors = nullptr;
+    std::vector<std::size_t> members;  ///< positions in descriptors, in the order added
     std::size_t kdtree_get_point_count() const { return members.size(); }
     float kdtree_get_pt(std::size_t i, std::size_t d) const {
-      return (*contexts)[members[i]].ring_key(static_cast<Eigen::Index>(d));
+      return (*descriptors)[members[i]].context.ring_key(static_cast<Eigen::Index>(d));
     }
     template <class Box>
     bool kdtree_get_bbox(Box&) const {
@@ -24,8 +37,8 @@ struct LoopDetector::Tree {
       nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<float, Dataset>,
                                                  Dataset, -1, std::size_t>;
 
-  Tree(const std::vector<ScanContext>* contexts, int dim) {
-    data.contexts = contexts;
+  Tree(const std::vector<LoopDescriptor>* descriptors, int dim) {
+    data.descriptors = descriptors;
     index = std::make_unique<Index>(dim, data, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   }
   void add(std::size_t position) {
@@ -44,65 +57,126 @@ LoopDetector& LoopDetector::operator=(LoopDetector&&) noexcept = default;
 
 LoopDetector::Tree& LoopDetector::tree_of(int label) {
   auto& tree = trees_[tree_key(label)];
-  if (!tree) tree = std::make_unique<Tree>(&contexts_, config_.context.rings);
+  if (!tree) tree = std::make_unique<Tree>(&descriptors_, config_.context.rings);
   return *tree;
 }
 
-std::optional<LoopCandidate> LoopDetector::best_by_walls(
-    std::vector<std::pair<ContextMatch, std::size_t>> matches, std::size_t id,
-    const WallImage& walls) const {
+void LoopDetector::release(const LoopKeyframe& k) {
+  while (!pending_.empty()) {
+    const LoopKeyframe& e = entries_[pending_.front()];
+    if (k.stamp - e.stamp <= config_.exclude_recent_s ||
+        k.path_m - e.path_m <= config_.exclude_path_m)
+      break;
+    tree_of(e.floor_label).add(pending_.front());
+    searchable_[tree_key(e.floor_label)].push_back(pending_.front());
+    pending_.pop_front();
+  }
+}
+
+double LoopDetector::search_radius(const LoopKeyframe& older, const LoopKeyframe& k) const {
+  return config_.position_floor_m + config_.drift_per_m * std::max(0.0, k.path_m - older.path_m);
+}
+
+std::optional<PlaceOffset> LoopDetector::walls_fit(const WallImage& walls, std::size_t position,
+                                                   double yaw) const {
+  const PlaceOffset o = place_offset(walls, descriptors_[position].walls, yaw, config_.walls);
+  if (o.overlap < config_.min_wall_overlap || o.offset.norm() > config_.max_offset_m ||
+      o.runner_up > config_.max_runner_up * o.overlap)
+    return std::nullopt;
+  return o;
+}
+
+// The nearest older keyframes of the floor within the drift's reach whose
+// walls, turned by the estimates' headings, land where the estimates put
+// them (within that reach); the best fit among them.
+std::optional<LoopCandidate> LoopDetector::by_position(const LoopKeyframe& k,
+                                                       const WallImage& walls) const {
+  const auto found = searchable_.find(tree_key(k.floor_label));
+  if (found == searchable_.end()) return std::nullopt;
+  std::vector<std::pair<double, std::size_t>> near;  // distance, entry
+  for (std::size_t position : found->second) {
+    const LoopKeyframe& e = entries_[position];
+    const double radius = search_radius(e, k);
+    if (radius > config_.max_position_radius_m) continue;
+    const double d = (e.position - k.position).norm();
+    if (d <= radius) near.push_back({d, position});
+  }
+  const std::size_t checks = std::min<std::size_t>(config_.position_checks, near.size());
+  std::partial_sort(near.begin(), near.begin() + checks, near.end());
+  std::optional<LoopCandidate> best;
+  for (std::size_t i = 0; i < checks; ++i) {
+    const LoopKeyframe& e = entries_[near[i].second];
+    const double yaw = std::remainder(k.yaw_rad - e.yaw_rad, 2 * M_PI);
+    const std::optional<PlaceOffset> o = walls_fit(walls, near[i].second, yaw);
+    if (!o) continue;
+    // The estimate's offset in the match's levelled frame, against the walls'.
+    const Eigen::Vector2d expected = Eigen::Rotation2Dd(-e.yaw_rad) * (k.position - e.position);
+    const double radius = search_radius(e, k);
+    if ((o->offset.cast<double>() - expected).norm() > radius) continue;
+    if (!best || o->overlap > best->walls.overlap)
+      best = LoopCandidate{k.id, e.id, CandidateSource::kPosition, 1.0, o->yaw_rad, *o, radius};
+  }
+  return best;
+}
+
+// The Scan Context candidates by ring key, compared in full, the closest
+// checked by their walls; the best fit among them.
+std::optional<LoopCandidate> LoopDetector::by_scan_context(const LoopKeyframe& k,
+                                                           const LoopDescriptor& d) const {
+  const auto found = trees_.find(tree_key(k.floor_label));
+  if (found == trees_.end() || found->second->data.members.empty()) return std::nullopt;
+  const Tree& tree = *found->second;
+  const std::size_t n =
+      std::min<std::size_t>(config_.ring_key_neighbours, tree.data.members.size());
+  std::vector<std::size_t> nearest(n);
+  std::vector<float> squared(n);
+  nanoflann::KNNResultSet<float, std::size_t> result(n);
+  result.init(nearest.data(), squared.data());
+  tree.index->findNeighbors(result, d.context.ring_key.data(), nanoflann::SearchParams());
+  std::vector<std::pair<ContextMatch, std::size_t>> matches;
+  for (std::size_t i = 0; i < result.size(); ++i) {
+    const std::size_t position = tree.data.members[nearest[i]];
+    const ContextMatch m = compare(d.context, descriptors_[position].context, config_.context);
+    if (m.distance <= config_.distance_threshold) matches.push_back({m, position});
+  }
   std::sort(matches.begin(), matches.end(),
             [](const auto& a, const auto& b) { return a.first.distance < b.first.distance; });
   if (matches.size() > static_cast<std::size_t>(config_.wall_checks))
     matches.resize(config_.wall_checks);
   std::optional<LoopCandidate> best;
   for (const auto& [m, position] : matches) {
-    const double yaw = shift_yaw(m.shift, config_.context);
-    const PlaceOffset o = place_offset(walls, walls_[position], yaw, config_.walls);
-    if (o.overlap < config_.min_wall_overlap || o.offset.norm() > config_.max_offset_m ||
-        o.runner_up > config_.max_runner_up * o.overlap)
-      continue;
-    if (!best || o.overlap > best->walls.overlap)
-      best = LoopCandidate{id, entries_[position].id, m.distance, o.yaw_rad, o};
+    const std::optional<PlaceOffset> o =
+        walls_fit(d.walls, position, shift_yaw(m.shift, config_.context));
+    if (!o) continue;
+    if (!best || o->overlap > best->walls.overlap)
+      best = LoopCandidate{k.id,
+                           entries_[position].id,
+                           CandidateSource::kScanContext,
+                           m.distance,
+                           o->yaw_rad,
+                           *o,
+                           search_radius(entries_[position], k)};
   }
   return best;
 }
 
-std::optional<LoopCandidate> LoopDetector::add_and_query(std::size_t id, double stamp,
-                                                         double path_m, int floor_label,
-                                                         ScanContext context, WallImage walls) {
-  if (config_.use_floor_labels && floor_label == kNoFloorLabel) return std::nullopt;
-  // Older keyframes that have left the exclusion window become searchable.
-  while (!pending_.empty()) {
-    const Entry& e = entries_[pending_.front()];
-    if (stamp - e.stamp <= config_.exclude_recent_s || path_m - e.path_m <= config_.exclude_path_m)
-      break;
-    tree_of(e.label).add(pending_.front());
-    pending_.pop_front();
-  }
-  std::vector<std::pair<ContextMatch, std::size_t>> matches;
-  const auto found = trees_.find(tree_key(floor_label));
-  if (found != trees_.end() && found->second->data.members.size() > 0) {
-    const Tree& tree = *found->second;
-    const std::size_t k =
-        std::min<std::size_t>(config_.ring_key_neighbours, tree.data.members.size());
-    std::vector<std::size_t> nearest(k);
-    std::vector<float> squared(k);
-    nanoflann::KNNResultSet<float, std::size_t> result(k);
-    result.init(nearest.data(), squared.data());
-    tree.index->findNeighbors(result, context.ring_key.data(), nanoflann::SearchParams());
-    for (std::size_t n = 0; n < result.size(); ++n) {
-      const std::size_t position = tree.data.members[nearest[n]];
-      const ContextMatch m = compare(context, contexts_[position], config_.context);
-      if (m.distance <= config_.distance_threshold) matches.push_back({m, position});
-    }
-  }
-  std::optional<LoopCandidate> best = best_by_walls(std::move(matches), id, walls);
-  entries_.push_back({id, stamp, path_m, floor_label});
-  contexts_.push_back(std::move(context));
-  walls_.push_back(std::move(walls));
-  pending_.push_back(entries_.size() - 1);
+std::optional<LoopCandidate> LoopDetector::add_and_query(const LoopKeyframe& k,
+                                                         LoopDescriptor descriptor) {
+  if (config_.use_floor_labels && k.floor_label == kNoFloorLabel) return std::nullopt;
+  release(k);
+  std::optional<LoopCandidate> best;
+  if (config_.use_positions) best = by_position(k, descriptor.walls);
+  if (!best) best = by_scan_context(k, descriptor);
+  add(k, std::move(descriptor));
   return best;
+}
+
+void LoopDetector::add(const LoopKeyframe& k, LoopDescriptor descriptor) {
+  if (config_.use_floor_labels && k.floor_label == kNoFloorLabel) return;
+  release(k);
+  entries_.push_back(k);
+  descriptors_.push_back(std::move(descriptor));
+  pending_.push_back(entries_.size() - 1);
 }
 
 }  // namespace munes::loop

@@ -37,8 +37,22 @@ std::vector<Eigen::Vector3d> cloud_of(const KeyframeRecord& k) {
   return pts;
 }
 
-// Registers the query's cloud to the match's from the descriptor's yaw and
-// the map's position, and judges the result.
+// Where the registration starts: the query's estimate where the walls put it
+// within their own resolution of it (the estimate is the finer), else where
+// the walls put it (the estimate has drifted, or the match is a look-alike
+// place elsewhere, which the drift's radius then refuses); either way at the
+// candidate's yaw and the estimate's height.
+Eigen::Vector3d start_position(const loop::LoopCandidate& c, const Eigen::Isometry3d& Tq,
+                               const Eigen::Isometry3d& Tm, double walls_resolution_m) {
+  const Eigen::Matrix3d heading = yaw_rotation(yaw_of(Tm));
+  const Eigen::Vector3d estimate = heading.transpose() * (Tq.translation() - Tm.translation());
+  const Eigen::Vector2d walls = c.walls.offset.cast<double>();
+  if ((estimate.head<2>() - walls).norm() <= walls_resolution_m) return Tq.translation();
+  return Tm.translation() + heading * Eigen::Vector3d(walls.x(), walls.y(), estimate.z());
+}
+
+// Registers the query's cloud to the match's from the candidate's yaw and
+// position (start_position), and judges the result.
 io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecord>& keyframes,
                    const std::vector<Eigen::Isometry3d>& poses, double storey_m,
                    const LoopClosureConfig& cfg, Eigen::Isometry3d* match_to_query) {
@@ -46,6 +60,8 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
   const Eigen::Isometry3d &Tq = poses[c.query], &Tm = poses[c.match];
   io::MapLoop out;
   out.t_query = q.stamp, out.t_match = m.stamp, out.distance = c.distance;
+  out.source = loop::to_string(c.source);
+  out.search_radius_m = c.search_radius_m;
   out.yaw_deg = c.yaw_rad * 180 / M_PI;
   out.offset_m = c.walls.offset.norm();
   out.wall_overlap = c.walls.overlap;
@@ -56,7 +72,7 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
   }
   Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
   guess.linear() = yaw_rotation(yaw_of(Tm) + c.yaw_rad) * tilt_of(Tq);
-  guess.translation() = Tq.translation();
+  guess.translation() = start_position(c, Tq, Tm, 2 * cfg.detector.walls.cell_m);
   const Eigen::Isometry3d initial = Tm.inverse() * guess;
 
   odometry::LocalMap map;
@@ -78,6 +94,8 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
     out.reason = "the keyframes stand too far apart";
   else if (std::abs(turn) > cfg.max_yaw_disagreement_rad)
     out.reason = "turns the map's heading too far";
+  else if (out.correction_m > c.search_radius_m)
+    out.reason = "moves the query farther than the odometry can have drifted";
   else
     out.accepted = true;
   *match_to_query = r.pose;
@@ -86,31 +104,47 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
 
 }  // namespace
 
+loop::LoopDescriptor describe_keyframe(const KeyframeRecord& k, const Eigen::Isometry3d& pose,
+                                       double floor_below_m, const LoopClosureConfig& config) {
+  const double below = std::isfinite(k.height_above_floor) ? k.height_above_floor : floor_below_m;
+  return loop::make_loop_descriptor(level_points(k, pose), below, config.detector.context,
+                                    config.detector.walls);
+}
+
 LoopSearch search_loops(const std::vector<KeyframeRecord>& keyframes,
-                        const std::vector<int>& labels, const std::vector<Eigen::Isometry3d>& poses,
-                        double floor_below_m, double storey_m, const LoopClosureConfig& cfg) {
+                        const KeyframeDescriptors& descriptors, const std::vector<int>& labels,
+                        const std::vector<Eigen::Isometry3d>& poses, double floor_below_m,
+                        double storey_m, const LoopClosureConfig& cfg) {
   LoopSearch out;
   if (!cfg.enabled) return out;
+  const bool made = descriptors.fit(cfg, keyframes.size());
   loop::LoopDetector detector(cfg.detector);
   out.queried.assign(keyframes.size(), false);
-  double path = 0;
+  double path = 0, tied_at = -1e300;
   for (std::size_t k = 0; k < keyframes.size(); ++k) {
     if (k > 0) path += (poses[k].translation() - poses[k - 1].translation()).norm();
     if (cfg.detector.use_floor_labels && labels[k] == loop::kNoFloorLabel) continue;
-    out.queried[k] = true;
     const auto t0 = Clock::now();
-    const std::vector<loop::LevelPoint> points = level_points(keyframes[k], poses[k]);
-    const double height = keyframes[k].height_above_floor;
-    const double below = std::isfinite(height) ? height : floor_below_m;
-    const std::optional<loop::LoopCandidate> c =
-        detector.add_and_query(k, keyframes[k].stamp, path, labels[k],
-                               loop::make_scan_context(points, below, cfg.detector.context),
-                               loop::make_wall_image(points, below, cfg.detector.walls));
-    out.query_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    loop::LoopDescriptor d = made ? descriptors.descriptors[k]
+                                  : describe_keyframe(keyframes[k], poses[k], floor_below_m, cfg);
+    const double made_ms = made ? descriptors.ms[k] : 0.0;
+    const loop::LoopKeyframe place{
+        k, keyframes[k].stamp, path, labels[k], poses[k].translation().head<2>(), yaw_of(poses[k])};
+    if (path - tied_at < cfg.loop_spacing_m) {
+      detector.add(place, std::move(d));
+      continue;
+    }
+    out.queried[k] = true;
+    const std::optional<loop::LoopCandidate> c = detector.add_and_query(place, std::move(d));
+    out.query_ms.push_back(made_ms +
+                           std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     if (!c) continue;
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     out.candidates.push_back(verify(*c, keyframes, poses, storey_m, cfg, &T));
-    if (out.candidates.back().accepted) out.accepted.push_back({c->match, c->query, T});
+    if (out.candidates.back().accepted) {
+      out.accepted.push_back({c->match, c->query, T});
+      tied_at = path;
+    }
   }
   return out;
 }

@@ -166,7 +166,25 @@ Mapper::Mapper(MappingConfig config, std::function<void(const std::string&)> war
     : config_(std::move(config)),
       warn_(std::move(warn)),
       odometry_(with_keyframes(config_.odometry), warn_),
-      cues_(config_.scan_cues) {}
+      cues_(config_.scan_cues) {
+  loop_descriptors_.context = config_.loops.detector.context;
+  loop_descriptors_.walls = config_.loops.detector.walls;
+}
+
+void Mapper::describe(std::size_t k) {
+  if (!config_.loops.enabled) return;
+  const auto t0 = Clock::now();
+  loop::LoopDescriptor d = describe_keyframe(keyframes_[k], keyframes_[k].odometry,
+                                             odometry_.sensor_height(), config_.loops);
+  const double ms = 1e3 * seconds_since(t0);
+  if (k < loop_descriptors_.descriptors.size()) {
+    loop_descriptors_.descriptors[k] = std::move(d);
+    loop_descriptors_.ms[k] = ms;
+    return;
+  }
+  loop_descriptors_.descriptors.push_back(std::move(d));
+  loop_descriptors_.ms.push_back(ms);
+}
 
 double Mapper::arrive(StreamClock& own, StreamClock& other, double stamp, const char* sensor) {
   const double tol = config_.baro.validation.clock_step_min_s;
@@ -234,6 +252,7 @@ void Mapper::add_scan(const Scan& input) {
       k.odometry = step.reframed * k.odometry;
       k.wall_angle = std::numeric_limits<double>::quiet_NaN();  // seen in the old frame
     }
+    for (std::size_t k = 0; k < loop_descriptors_.descriptors.size(); ++k) describe(k);
   }
   if (step.accepted) {
     ScanRecord r;
@@ -252,6 +271,7 @@ void Mapper::add_scan(const Scan& input) {
       if (wall.valid) record.wall_angle = wall.angle_rad;
       record.height_above_floor = floor_below(k.scan, k.pose.linear(), config_.max_ground_ring);
       keyframes_.push_back(std::move(record));
+      describe(keyframes_.size() - 1);
     }
   }
   odometry_s_ += seconds_since(t0);
@@ -333,13 +353,17 @@ MapResult Mapper::finish(bool use_pressure,
       floor_of[k] = places[k].on_floor ? places[k].floor : loop::kNoFloorLabel;
       before[k] = built.graph.pose(k);
     }
-    LoopSearch loops = search_loops(keyframes_, floor_of, before, sum.sensor_height_m,
-                                    config_.baro.tracker.storey_m, config_.loops);
+    LoopSearch loops =
+        search_loops(keyframes_, loop_descriptors_, floor_of, before, sum.sensor_height_m,
+                     config_.baro.tracker.storey_m, config_.loops);
     add_loop_factors(built.graph, loops.accepted, config_.loops);
     if (!loops.accepted.empty())
       sum.optimisation = built.graph.optimize(config_.graph.max_iterations);
     sum.loop_candidates = loops.candidates.size();
     sum.loops_accepted = loops.accepted.size();
+    sum.loop_queries = loops.query_ms.size();
+    for (const io::MapLoop& l : loops.candidates)
+      sum.loops_accepted_by_position += l.accepted && l.source == "position";
     if (!loops.query_ms.empty()) sum.loop_query_ms = median(loops.query_ms);
     loop_records = std::move(loops.candidates);
     out.loop_queried = std::move(loops.queried);

@@ -68,14 +68,21 @@ struct MapStairs {
 /// A loop candidate and what its verification found.
 struct MapLoop {
   double t_query = 0, t_match = 0;  ///< the two keyframes' stamps [s]
-  double distance = 1;              ///< Scan Context distance, 0 (same) to 1
-  double fitness = 0;               ///< share of the query's points matched by the registration
-  double rms_m = 0;                 ///< the registration's point-to-plane RMS [m]
-  double yaw_deg = 0;               ///< query's heading minus the match's, from the descriptor
-  double offset_m = 0;      ///< the keyframes' separation from their walls' top views [m]
-  double wall_overlap = 0;  ///< share of the query's wall cells on the match's walls there
+  /// Where the candidate came from: "position" (an older keyframe of the
+  /// floor within the odometry's drift of the query's estimate) or
+  /// "scan_context" (the descriptor, where the position found none).
+  std::string source = "scan_context";
+  /// The odometry's possible drift between the two keyframes: a loop may
+  /// move the query at most this far from the map's estimate [m].
+  double search_radius_m = 0;
+  double distance = 1;        ///< Scan Context distance, 0 (same) to 1; 1 for a position candidate
+  double fitness = 0;         ///< share of the query's points matched by the registration
+  double rms_m = 0;           ///< the registration's point-to-plane RMS [m]
+  double yaw_deg = 0;         ///< query's heading minus the match's, from the descriptor
+  double offset_m = 0;        ///< the keyframes' separation from their walls' top views [m]
+  double wall_overlap = 0;    ///< share of the query's wall cells on the match's walls there
   double wall_runner_up = 0;  ///< the best share 2 m or more from there (a ridge: near overlap)
-  double correction_m = 0;  ///< how far the registration moved the query from the map's estimate
+  double correction_m = 0;    ///< how far the registration moved the query from the map's estimate
   bool accepted = false;
   std::string reason;  ///< why it was refused; empty when accepted
 };

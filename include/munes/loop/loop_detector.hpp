@@ -1,9 +1,16 @@
 #pragma once
-// Loop candidates by Scan Context: a ring-key KD-tree (nanoflann) per floor
-// label, kept up to date as keyframes arrive, so that a query finds every
-// older keyframe of its floor outside the exclusion window, including
-// those added since the robot last changed floor. Without labels one tree
-// holds every keyframe (the ablation of the paper's Table 2).
+// Loop candidates from two sources, both among the older keyframes of the
+// query's floor label outside the exclusion window (including those added
+// since the robot last changed floor):
+// - position: keyframes whose estimate lies within the odometry's possible
+//   drift of the query's (a floor plus the drift per metre times the path
+//   between the two), as LIO-SAM and hdl_graph_slam search;
+// - Scan Context: a ring-key KD-tree (nanoflann) per floor label, for when
+//   that radius has grown past what a position can tell (a long way round,
+//   a ride onto a floor mapped before) or where the position finds none.
+// Either candidate must lay its walls on the query's (wall_image.hpp).
+// Without labels one tree holds every keyframe (the ablation of the
+// paper's Table 2).
 #include <cstddef>
 #include <deque>
 #include <limits>
@@ -49,13 +56,59 @@ struct LoopDetectorConfig {
   double exclude_recent_s = 30.0;
   double exclude_path_m = 10.0;
   bool use_floor_labels = true;
+  /// Position candidates: older keyframes of the floor within
+  /// position_floor_m + drift_per_m * (path between the two) of the query's
+  /// estimate. The odometry drifts by at most 0.36 % of the path over 10 m
+  /// (RPE, BENCHMARKS.md), its heading by tenths of a degree a floor: half a
+  /// per cent bounds the drift a long way round; the floor covers a revisit's
+  /// 2 m and the registration's reach [m], [-].
+  bool use_positions = true;
+  double position_floor_m = 2.0;
+  double drift_per_m = 0.005;
+  /// Past this radius a position tells little of where the robot is (a
+  /// room's width): Scan Context alone [m].
+  double max_position_radius_m = 8.0;
+  /// The nearest keyframes within the radius whose walls are checked.
+  int position_checks = 5;
 };
+
+/// Where a candidate came from.
+enum class CandidateSource { kPosition, kScanContext };
+/// "position", "scan_context".
+const char* to_string(CandidateSource source);
+
+/// A keyframe as the detector sees it.
+struct LoopKeyframe {
+  std::size_t id = 0;  ///< ids in the order of their stamps
+  double stamp = 0;    ///< [s]
+  double path_m = 0;   ///< distance travelled up to it [m]
+  int floor_label = 0;
+  /// The map's estimate (before loop closure): horizontal position [m] and heading [rad].
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  double yaw_rad = 0;
+};
+
+/// What the detector keeps of a keyframe's cloud.
+struct LoopDescriptor {
+  ScanContext context;
+  WallImage walls;
+};
+
+/// Both descriptors of a levelled keyframe cloud (LevelPoint: z up from the
+/// sensor); `floor_below_m`: the floor's depth under the sensor.
+LoopDescriptor make_loop_descriptor(const std::vector<LevelPoint>& points, double floor_below_m,
+                                    const ScanContextConfig& context, const WallImageConfig& walls);
 
 struct LoopCandidate {
   std::size_t query = 0, match = 0;  ///< keyframe ids as added
-  double distance = 1.0;             ///< Scan Context distance
-  double yaw_rad = 0;                ///< query's heading minus the match's, from the shift
-  PlaceOffset walls;                 ///< the query's place in the match's frame, from the walls
+  CandidateSource source = CandidateSource::kScanContext;
+  double distance = 1.0;  ///< Scan Context distance (1: a position candidate, not compared)
+  double yaw_rad = 0;     ///< query's heading minus the match's: the shift's or the estimate's
+  PlaceOffset walls;      ///< the query's place in the match's frame, from the walls
+  /// The odometry's possible drift between the two (position_floor_m +
+  /// drift_per_m * path between them): a loop that moves the query farther
+  /// from its estimate joins two places that look alike [m].
+  double search_radius_m = 0;
 };
 
 class LoopDetector {
@@ -65,38 +118,39 @@ class LoopDetector {
   LoopDetector(LoopDetector&&) noexcept;
   LoopDetector& operator=(LoopDetector&&) noexcept;
 
-  /// Adds keyframe `id` (ids in the order of their stamps) and searches its
-  /// best older match among the eligible ones of its floor label; the
-  /// keyframe itself becomes searchable once it leaves the exclusion window
-  /// of a later query. `path_m`: distance travelled up to it. With floor
-  /// labels, a keyframe labelled kNoFloorLabel is left out.
-  std::optional<LoopCandidate> add_and_query(std::size_t id, double stamp, double path_m,
-                                             int floor_label, ScanContext context, WallImage walls);
+  /// Searches keyframe `k`'s best older match among the eligible ones of its
+  /// floor label (a position candidate first, else Scan Context's), then adds
+  /// it: it becomes searchable once it leaves the exclusion window of a later
+  /// query. With floor labels, a keyframe labelled kNoFloorLabel is left out.
+  std::optional<LoopCandidate> add_and_query(const LoopKeyframe& k, LoopDescriptor descriptor);
+  /// Adds `k` without a search.
+  void add(const LoopKeyframe& k, LoopDescriptor descriptor);
 
-  std::size_t keyframes() const { return contexts_.size(); }
+  std::size_t keyframes() const { return entries_.size(); }
   const LoopDetectorConfig& config() const { return config_; }
 
  private:
-  struct Entry {
-    std::size_t id = 0;
-    double stamp = 0, path_m = 0;
-    int label = 0;
-  };
   struct Tree;
   /// The tree a label searches: its own, or the one of all without labels.
   int tree_key(int label) const { return config_.use_floor_labels ? label : 0; }
   Tree& tree_of(int label);
-  /// The best of the Scan Context candidates (positions in contexts_) by their walls.
-  std::optional<LoopCandidate> best_by_walls(
-      std::vector<std::pair<ContextMatch, std::size_t>> matches, std::size_t id,
-      const WallImage& walls) const;
+  /// Moves the keyframes that have left the exclusion window of `k` into their trees.
+  void release(const LoopKeyframe& k);
+  /// The drift possible between an older entry and `k` [m].
+  double search_radius(const LoopKeyframe& older, const LoopKeyframe& k) const;
+  /// Whether the walls of entry `position` seen from `k` at `yaw` pass the checks.
+  std::optional<PlaceOffset> walls_fit(const WallImage& walls, std::size_t position,
+                                       double yaw) const;
+  std::optional<LoopCandidate> by_position(const LoopKeyframe& k, const WallImage& walls) const;
+  std::optional<LoopCandidate> by_scan_context(const LoopKeyframe& k,
+                                               const LoopDescriptor& d) const;
 
   LoopDetectorConfig config_;
-  std::vector<ScanContext> contexts_;
-  std::vector<WallImage> walls_;
-  std::vector<Entry> entries_;
-  std::deque<std::size_t> pending_;  ///< entries not yet in a tree
+  std::vector<LoopKeyframe> entries_;
+  std::vector<LoopDescriptor> descriptors_;
+  std::deque<std::size_t> pending_;  ///< entries not yet searchable
   std::map<int, std::unique_ptr<Tree>> trees_;
+  std::map<int, std::vector<std::size_t>> searchable_;  ///< per tree key: entries, in order
 };
 
 }  // namespace munes::loop

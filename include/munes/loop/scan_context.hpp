@@ -16,6 +16,7 @@ struct ScanContextConfig {
   /// Sectors either side of the sector key's alignment searched with the
   /// full column-shift distance (a key aligns to a sector or two).
   int shift_search = 3;
+  bool operator==(const ScanContextConfig&) const = default;
 };
 
 /// A point in the keyframe's levelled sensor frame (z up, x the sensor's

@@ -32,6 +32,7 @@ struct WallImageConfig {
   /// The runner-up is the best translation at least this far from the best
   /// one: farther than the dilation and the yaw steps spread one peak [m].
   double peak_exclusion_m = 2.0;
+  bool operator==(const WallImageConfig&) const = default;
 };
 
 struct WallImage {

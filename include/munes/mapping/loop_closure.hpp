@@ -1,8 +1,9 @@
 #pragma once
-// Loop closure for the multifloor map: Scan Context candidates among the
-// keyframes of the same floor (munes::loop), each verified by registering
-// the query keyframe's cloud to the match's from the descriptor's yaw, and
-// by the floors' altitudes; the verified ones become robust loop factors.
+// Loop closure for the multifloor map: candidates among the keyframes of
+// the same floor (munes::loop: by position, else by Scan Context), each
+// verified by registering the query keyframe's cloud to the match's from
+// the candidate's yaw, by the floors' altitudes and by the odometry's
+// possible drift; the verified ones become robust loop factors.
 #include <Eigen/Geometry>
 #include <vector>
 
@@ -14,10 +15,15 @@
 namespace munes::mapping {
 
 struct LoopClosureConfig {
-  /// Off until the search is measured on every preset (issue 23): `munes
-  /// map --loops` turns it on.
-  bool enabled = false;
+  /// On by default; `munes map --no-loops` turns it off (the paper's Table 1
+  /// measures without loop closing).
+  bool enabled = true;
   loop::LoopDetectorConfig detector;
+  /// A query within this path of the last accepted loop's query is not
+  /// verified: the place is tied already, one loop a metre gives the graph
+  /// what a denser chain would, and each verification costs a registration
+  /// (0: every query) [m].
+  double loop_spacing_m = 1.0;
   /// Verification: the registration must match this share of the query's
   /// points (two clouds of one place overlap most of their returns; two
   /// look-alike places only where their walls happen to coincide) ...
@@ -57,15 +63,37 @@ struct LoopSearch {
   std::vector<bool> queried;     ///< per keyframe: a query (with labels, those on a floor)
 };
 
+/// The loop descriptors of the keyframes, made as each is added (its cloud
+/// in the cache, its attitude known), with the time each took.
+struct KeyframeDescriptors {
+  loop::ScanContextConfig context;
+  loop::WallImageConfig walls;
+  std::vector<loop::LoopDescriptor> descriptors;
+  std::vector<double> ms;  ///< per keyframe [ms]
+  /// Made with `config`'s descriptor settings, for each of `keyframes`.
+  bool fit(const LoopClosureConfig& config, std::size_t keyframes) const {
+    return context == config.detector.context && walls == config.detector.walls &&
+           descriptors.size() == keyframes;
+  }
+};
+
+/// The descriptors of keyframe `k` at `pose` (its cloud levelled by the
+/// pose's attitude); `floor_below_m` the sensor's height above the floor
+/// where the keyframe did not see it.
+loop::LoopDescriptor describe_keyframe(const KeyframeRecord& k, const Eigen::Isometry3d& pose,
+                                       double floor_below_m, const LoopClosureConfig& config);
+
 /// Every keyframe queried in time order (its tree holds the older keyframes
 /// of `labels[k]`'s floor outside the exclusion window; with labels, those
 /// labelled loop::kNoFloorLabel are not queried). `poses`: the map's
-/// keyframe poses before loop closure; `floor_below_m` the sensor's height
-/// above the floor where a keyframe did not see it; `storey_m` the height of
-/// a storey.
+/// keyframe poses before loop closure; `descriptors` as the keyframes were
+/// added (made here from `poses` where they do not fit `config`);
+/// `floor_below_m` the sensor's height above the floor where a keyframe did
+/// not see it; `storey_m` the height of a storey.
 LoopSearch search_loops(const std::vector<KeyframeRecord>& keyframes,
-                        const std::vector<int>& labels, const std::vector<Eigen::Isometry3d>& poses,
-                        double floor_below_m, double storey_m, const LoopClosureConfig& config);
+                        const KeyframeDescriptors& descriptors, const std::vector<int>& labels,
+                        const std::vector<Eigen::Isometry3d>& poses, double floor_below_m,
+                        double storey_m, const LoopClosureConfig& config);
 
 /// The verified loops as robust factors (PoseGraph::add_loop) with the
 /// configured sigmas.

@@ -116,8 +116,10 @@ struct MappingSummary {
   graph::FactorCounts factors;
   graph::OptimizeReport optimisation;
   double sensor_height_m = 0;
-  std::size_t loop_candidates = 0, loops_accepted = 0;
-  double loop_query_ms = 0;             ///< median per keyframe: descriptor and search
+  std::size_t loop_queries = 0, loop_candidates = 0, loops_accepted = 0;
+  /// Of the loops accepted, those whose candidate came from the position's search.
+  std::size_t loops_accepted_by_position = 0;
+  double loop_query_ms = 0;  ///< median per query: descriptors (made as added) and search
   double odometry_s = 0, finish_s = 0;  ///< wall time of the scans' pass and of finish()
   std::vector<std::string> warnings;
 };
@@ -170,6 +172,8 @@ class Mapper {
     std::size_t other_since = 0;
   };
   double arrive(StreamClock& own, StreamClock& other, double stamp, const char* sensor);
+  /// The loop descriptors of keyframe `k` as it is added.
+  void describe(std::size_t k);
 
   MappingConfig config_;
   std::function<void(const std::string&)> warn_;
@@ -181,6 +185,7 @@ class Mapper {
   transit::ScanCueTracker cues_;
   std::vector<ScanRecord> scans_;
   std::vector<KeyframeRecord> keyframes_;
+  KeyframeDescriptors loop_descriptors_;  ///< when loops are on
   std::vector<PressureSample> pressure_;
   double odometry_s_ = 0;
 };

@@ -1,0 +1,198 @@
+// The loop search of the map (mapping::search_loops) on synthetic keyframe
+// clouds: rooms of random wall panels over a floor, seen from a sensor
+// 0.75 m above it, with the map's estimate given. Which candidate each
+// source proposes, and what the verification refuses.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "munes/mapping/loop_closure.hpp"
+#include "support/random_panels.hpp"
+
+using namespace munes;
+using namespace munes::mapping;
+
+namespace {
+
+constexpr double kSensorHeight = 0.75;
+
+// A room's points in its own frame: 10 wall panels 2.5 m high round its
+// centre and the floor within 8 m, on a 0.1 m grid.
+std::vector<Eigen::Vector3d> room(std::uint64_t seed) {
+  std::vector<Eigen::Vector3d> pts;
+  for (const Eigen::Vector3f& p : test::random_panels(seed, {10, 3, 5, 1, 2, 2.5, 0}))
+    pts.push_back(p.cast<double>());
+  for (double x = -8; x <= 8; x += 0.1)
+    for (double y = -8; y <= 8; y += 0.1)
+      if (x * x + y * y < 64) pts.emplace_back(x, y, 0);
+  return pts;
+}
+
+Eigen::Isometry3d placed(const Eigen::Vector3d& at) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = at;
+  return T;
+}
+
+// A run of keyframes: what each saw, where it truly stood, where the map
+// puts it, and its floor label.
+struct Walk {
+  std::vector<KeyframeRecord> keyframes;
+  std::vector<Eigen::Isometry3d> estimates;
+  std::vector<int> labels;
+  double t = 0;
+
+  // A keyframe that sees `points` (world frame) from the sensor at `truth`;
+  // the map puts it at `estimate`.
+  void add(const std::vector<Eigen::Vector3d>& points, const Eigen::Isometry3d& truth,
+           const Eigen::Isometry3d& estimate, int label = 1) {
+    KeyframeRecord k;
+    k.stamp = t, t += 1;
+    k.scan = keyframes.size();
+    k.height_above_floor = kSensorHeight;
+    const Eigen::Isometry3d to_sensor = truth.inverse();
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector3f q = (to_sensor * p).cast<float>();
+      if (q.head<2>().norm() < 20) k.points.push_back({q.x(), q.y(), q.z(), 0, 0});
+    }
+    k.odometry = estimate;
+    keyframes.push_back(std::move(k));
+    estimates.push_back(estimate);
+    labels.push_back(label);
+  }
+  // Eight keyframes 0.5 m apart along x through the room centred at
+  // `centre` (world), `side` metres off its centre line, the map `drift`
+  // off the truth.
+  void visit(const std::vector<Eigen::Vector3d>& local, const Eigen::Vector2d& centre,
+             double side = 0, const Eigen::Vector2d& drift = Eigen::Vector2d::Zero()) {
+    std::vector<Eigen::Vector3d> world;
+    for (const Eigen::Vector3d& p : local)
+      world.push_back(p + Eigen::Vector3d(centre.x(), centre.y(), 0));
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d at(centre.x() - 2 + 0.5 * k, centre.y() + side, kSensorHeight);
+      add(world, placed(at), placed(at + Eigen::Vector3d(drift.x(), drift.y(), 0)));
+    }
+  }
+  // A walk elsewhere on no floor (not searched), `metres` long, one minute.
+  void walk(double metres) {
+    const Eigen::Vector3d far = estimates.back().translation() + Eigen::Vector3d(0, metres / 2, 0);
+    const Eigen::Isometry3d there = placed(far);
+    add({}, there, there, loop::kNoFloorLabel);
+    t += 60;
+    const Eigen::Isometry3d back = estimates[estimates.size() - 2];
+    add({}, back, back, loop::kNoFloorLabel);
+  }
+  LoopSearch search(const LoopClosureConfig& config) const {
+    return search_loops(keyframes, {}, labels, estimates, kSensorHeight, 3.5, config);
+  }
+};
+
+// The accepted loops' queries among keyframes first..last, and their sources.
+std::vector<std::string> accepted_sources(const LoopSearch& s, const Walk& run, std::size_t first,
+                                          std::size_t last) {
+  std::vector<std::string> out;
+  for (const io::MapLoop& l : s.candidates)
+    if (l.accepted && l.t_query >= run.keyframes[first].stamp &&
+        l.t_query <= run.keyframes[last].stamp)
+      out.push_back(l.source);
+  return out;
+}
+
+}  // namespace
+
+TEST(LoopClosure, APositionCandidateWhereScanContextFindsNone) {
+  // The room passed again 1.2 m to the side of the first pass: Scan Context's
+  // rings change with the sensor's place, the walls and the position do not.
+  const std::vector<Eigen::Vector3d> r = room(1);
+  Walk run;
+  run.visit(r, {0, 0});
+  run.walk(40);
+  const std::size_t first = run.keyframes.size();
+  run.visit(r, {0, 0}, 1.2);
+  const std::size_t last = run.keyframes.size() - 1;
+
+  LoopClosureConfig scan_context_only;
+  scan_context_only.detector.use_positions = false;
+  scan_context_only.loop_spacing_m = 0;
+  EXPECT_TRUE(accepted_sources(run.search(scan_context_only), run, first, last).empty());
+
+  LoopClosureConfig both;
+  both.loop_spacing_m = 0;
+  const std::vector<std::string> found = accepted_sources(run.search(both), run, first, last);
+  ASSERT_GE(found.size(), 4u);
+  for (const std::string& s : found) EXPECT_EQ(s, "position");
+}
+
+TEST(LoopClosure, ALookAlikeRoomOnTheSameFloorIsRefused) {
+  // Two rooms of one layout 30 m apart on one floor: Scan Context and the
+  // walls match them, the odometry cannot have drifted 30 m in 60 m of path.
+  const std::vector<Eigen::Vector3d> r = room(2);
+  Walk run;
+  run.visit(r, {0, 0});
+  run.walk(30);
+  const std::size_t first = run.keyframes.size();
+  run.visit(r, {30, 0});
+  LoopClosureConfig config;
+  config.loop_spacing_m = 0;
+  const LoopSearch s = run.search(config);
+  EXPECT_TRUE(s.accepted.empty());
+  int refused_by_drift = 0;
+  for (const io::MapLoop& l : s.candidates) {
+    EXPECT_GE(l.t_query, run.keyframes[first].stamp);
+    refused_by_drift += l.reason == "moves the query farther than the odometry can have drifted";
+  }
+  EXPECT_GT(refused_by_drift, 0) << "Scan Context proposed the look-alike";
+}
+
+TEST(LoopClosure, ScanContextClosesWhatTheDriftCarriedPastThePositionsReach) {
+  // After a long way round the map puts the second pass 2.5 m off: past the
+  // position's floor, within the drift a 1 km path allows.
+  const std::vector<Eigen::Vector3d> r = room(3);
+  Walk run;
+  run.visit(r, {0, 0});
+  run.walk(1000);
+  const std::size_t first = run.keyframes.size();
+  run.visit(r, {0, 0}, 0, {2.5, 0});
+  LoopClosureConfig config;
+  config.loop_spacing_m = 0;
+  config.detector.max_position_radius_m = 2.0;  // positions only within their floor
+  const LoopSearch s = run.search(config);
+  const std::vector<std::string> found = accepted_sources(s, run, first, run.keyframes.size() - 1);
+  ASSERT_FALSE(found.empty());
+  for (const std::string& src : found) EXPECT_EQ(src, "scan_context");
+  for (const VerifiedLoop& l : s.accepted)  // the registration undid the drift
+    EXPECT_NEAR(l.match_to_query.translation().head<2>().norm(), 0.0, 0.2);
+}
+
+TEST(LoopClosure, DescriptorsMadeAsAddedGiveTheSameSearch) {
+  const std::vector<Eigen::Vector3d> r = room(4);
+  Walk run;
+  run.visit(r, {0, 0});
+  run.walk(40);
+  run.visit(r, {0, 0}, 0.5);
+  LoopClosureConfig config;
+  KeyframeDescriptors made;
+  made.context = config.detector.context, made.walls = config.detector.walls;
+  for (std::size_t k = 0; k < run.keyframes.size(); ++k) {
+    made.descriptors.push_back(
+        describe_keyframe(run.keyframes[k], run.estimates[k], kSensorHeight, config));
+    made.ms.push_back(0.01);
+  }
+  ASSERT_TRUE(made.fit(config, run.keyframes.size()));
+  const LoopSearch a = run.search(config);
+  const LoopSearch b =
+      search_loops(run.keyframes, made, run.labels, run.estimates, kSensorHeight, 3.5, config);
+  ASSERT_EQ(a.candidates.size(), b.candidates.size());
+  ASSERT_FALSE(a.accepted.empty());
+  for (std::size_t i = 0; i < a.candidates.size(); ++i) {
+    EXPECT_EQ(a.candidates[i].t_query, b.candidates[i].t_query);
+    EXPECT_EQ(a.candidates[i].t_match, b.candidates[i].t_match);
+    EXPECT_EQ(a.candidates[i].accepted, b.candidates[i].accepted);
+  }
+  // Descriptors made with other settings are made again.
+  LoopClosureConfig other = config;
+  other.detector.context.sectors = 30;
+  EXPECT_FALSE(made.fit(other, run.keyframes.size()));
+}
