@@ -221,6 +221,9 @@ std::vector<LoopRunMetrics> evaluate_loops(
         LoopRunMetrics& m = out[i];
         m.building = jobs[i].first, m.seed = jobs[i].second;
         const Trajectory truth(run.ground_truth);
+        mapping::LoopClosureConfig off = mc.loops;
+        off.enabled = false;
+        mapper.set_loop_closure(off);
         m.ate_without_loops_m =
             absolute_trajectory_error(
                 associate(truth, Trajectory(mapper.finish(true).folder.trajectory)))
@@ -229,6 +232,9 @@ std::vector<LoopRunMetrics> evaluate_loops(
           mapping::LoopClosureConfig loops = mc.loops;
           loops.enabled = true;
           loops.detector.use_floor_labels = labels;
+          // The paper's experiment: Scan Context alone, every query verified.
+          loops.detector.use_positions = false;
+          loops.loop_spacing_m = 0;
           mapper.set_loop_closure(loops);
           (labels ? m.with_labels : m.without_labels) =
               loop_metrics(mapper.finish(true), run, loops);
