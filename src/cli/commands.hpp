@@ -206,6 +206,17 @@ struct EvalMapOptions {
 };
 int run_eval_map(const EvalMapOptions& o);
 
+/// `munes eval routes`: routes between the places a simulated recording stood
+/// on, planned on map folders and on the recording's building spec.
+struct EvalRoutesOptions {
+  std::string recording;          ///< a `munes simulate --out` folder
+  std::vector<std::string> maps;  ///< map folders (munes map, munes simulate --map-out)
+  int places = 4;                 ///< per floor
+  bool json = false;
+  config::Parameters params;
+};
+int run_eval_routes(const EvalRoutesOptions& o);
+
 /// `munes eval odometry`: simulate, run the odometry without the barometer,
 /// print mean and worst per building x scenario.
 struct EvalOdometryOptions {

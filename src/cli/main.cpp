@@ -303,6 +303,28 @@ int main(int argc, char** argv) {
   add_config(emap);
   emap->callback([&] { code = run_eval_map(eval_map); });
 
+  EvalRoutesOptions eval_routes;
+  eval_routes.params = params;
+  auto* eroutes = eval->add_subcommand(
+      "routes", "routes between a recording's places on map folders against its building spec");
+  eroutes->add_option("--recording", eval_routes.recording, "munes simulate --out folder")
+      ->required();
+  eroutes->add_option("--map", eval_routes.maps, "map folder (repeatable)")->required();
+  eroutes->add_option("--places", eval_routes.places, "places per floor")->capture_default_str();
+  eroutes->add_flag("--json", eval_routes.json, "print JSON (munes.route-check/1, every route)");
+  eroutes->footer(
+      "Places: on each floor, the true sensor x,y (the robot's feet) at the middle of the "
+      "longest stays (still within 0.1 m for at least 1 s, outside floor changes), at least 2 m "
+      "apart; a floor with fewer stays gets the points of its walked path farthest from those "
+      "chosen. Every place is paired with every place on another floor, both ways, and each "
+      "pair planned 4 ways: defaults (cars where each map keeps them), no-stairs, "
+      "cars-at-start and cars-at-goal (every car serving that floor waits there). The "
+      "building's spec is the reference; a case it cannot plan is left out, a route a map "
+      "cannot find is not within 1.10x. A place off a map's free voxels is moved to the "
+      "nearest within 0.75 m, else that map has no route from or to it.\n");
+  add_config(eroutes);
+  eroutes->callback([&] { code = run_eval_routes(eval_routes); });
+
   EvalOdometryOptions eval_odom;
   auto* eodom = eval->add_subcommand(
       "odometry", "simulate runs and evaluate the LiDAR odometry (RPE, stairs, elevator)");
