@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "munes/graph/pose_graph.hpp"
 #include "munes/mapping/loop_closure.hpp"
 #include "support/random_panels.hpp"
 
@@ -100,27 +101,39 @@ std::vector<std::string> accepted_sources(const LoopSearch& s, const Walk& run, 
   return out;
 }
 
+// The place passed, a walk elsewhere, and the place passed again `side`
+// metres off the first pass; first..last: the second pass's keyframes.
+struct TwoPasses {
+  Walk run;
+  std::size_t first = 0, last = 0;
+};
+TwoPasses passed_twice(const std::vector<Eigen::Vector3d>& place, double side) {
+  TwoPasses p;
+  p.run.visit(place, {0, 0});
+  p.run.walk(40);
+  p.first = p.run.keyframes.size();
+  p.run.visit(place, {0, 0}, side);
+  p.last = p.run.keyframes.size() - 1;
+  return p;
+}
+
+// Every query verified; with or without the position's candidates.
+LoopClosureConfig every_query(bool positions) {
+  LoopClosureConfig c;
+  c.detector.use_positions = positions;
+  c.loop_spacing_m = 0;
+  return c;
+}
+
 }  // namespace
 
 TEST(LoopClosure, APositionCandidateWhereScanContextFindsNone) {
   // The room passed again 1.2 m to the side of the first pass: Scan Context's
   // rings change with the sensor's place, the walls and the position do not.
-  const std::vector<Eigen::Vector3d> r = room(1);
-  Walk run;
-  run.visit(r, {0, 0});
-  run.walk(40);
-  const std::size_t first = run.keyframes.size();
-  run.visit(r, {0, 0}, 1.2);
-  const std::size_t last = run.keyframes.size() - 1;
-
-  LoopClosureConfig scan_context_only;
-  scan_context_only.detector.use_positions = false;
-  scan_context_only.loop_spacing_m = 0;
-  EXPECT_TRUE(accepted_sources(run.search(scan_context_only), run, first, last).empty());
-
-  LoopClosureConfig both;
-  both.loop_spacing_m = 0;
-  const std::vector<std::string> found = accepted_sources(run.search(both), run, first, last);
+  const auto [run, first, last] = passed_twice(room(1), 1.2);
+  EXPECT_TRUE(accepted_sources(run.search(every_query(false)), run, first, last).empty());
+  const std::vector<std::string> found =
+      accepted_sources(run.search(every_query(true)), run, first, last);
   ASSERT_GE(found.size(), 4u);
   for (const std::string& s : found) EXPECT_EQ(s, "position");
 }
@@ -195,4 +208,47 @@ TEST(LoopClosure, DescriptorsMadeAsAddedGiveTheSameSearch) {
   LoopClosureConfig other = config;
   other.detector.context.sectors = 30;
   EXPECT_FALSE(made.fit(other, run.keyframes.size()));
+}
+
+TEST(LoopClosure, ALoopInACorridorTiesAcrossItNotAlong) {
+  // Node 1 held 1 m along x from node 0 (its odometry); a loop registered in
+  // a corridor along x says it stands at node 0 shifted 0.2 m in y, with no
+  // information along x: the graph moves it across, not along.
+  graph::PoseGraph g;
+  g.add_node(0, Eigen::Isometry3d::Identity());
+  g.add_node(1, placed({1, 0, 0}));
+  graph::Matrix6d strong = graph::Matrix6d::Identity() * 1e6;
+  graph::Matrix6d along = graph::Matrix6d::Zero();
+  along.diagonal() << 1e6, 1e6, 1e6, 1e2, 1e-6, 1e6;  // x held weakly, y free-ish
+  g.add_prior(0, Eigen::Isometry3d::Identity(), strong);
+  g.add_prior(1, placed({1, 0, 0}), along);
+  VerifiedLoop loop;
+  loop.match = 0, loop.query = 1;
+  loop.match_to_query = placed({0, 0.2, 0});
+  loop.translation_information = Eigen::Vector3d(0, 1, 1).asDiagonal();  // a corridor along x
+  add_loop_factors(g, {loop}, LoopClosureConfig{});
+  g.optimize();
+  EXPECT_NEAR(g.pose(1).translation().x(), 1.0, 0.01);  // along: the odometry's
+  EXPECT_NEAR(g.pose(1).translation().y(), 0.2, 0.01);  // across: the loop's
+}
+
+TEST(LoopClosure, APositionCandidateInACorridorIsVerifiedWhereScanContextSeesARidge) {
+  // A corridor 2.4 m wide, 40 m long, its doors 6 m apart: passed twice.
+  std::vector<Eigen::Vector3d> corridor;
+  for (double x = -20; x <= 20; x += 0.1)
+    for (double h = 0; h <= 2.5; h += 0.1)
+      for (const double y : {-1.2, 1.2})
+        if (std::fmod(std::abs(x) + 100, 6.0) > 1.0) corridor.emplace_back(x, y, h);
+  for (double x = -20; x <= 20; x += 0.1)
+    for (double y = -1.2; y <= 1.2; y += 0.1) corridor.emplace_back(x, y, 0);
+  const auto [run, first, last] = passed_twice(corridor, 0.3);
+  EXPECT_TRUE(accepted_sources(run.search(every_query(false)), run, first, last).empty());
+  const LoopSearch s = run.search(every_query(true));
+  const std::vector<std::string> found = accepted_sources(s, run, first, last);
+  ASSERT_GE(found.size(), 4u);
+  for (const VerifiedLoop& l : s.accepted) {
+    // Across the corridor the registration measured the 0.3 m; along it, little.
+    EXPECT_NEAR(l.match_to_query.translation().y(), 0.3, 0.05);
+    EXPECT_LT(l.translation_information(0, 0), l.translation_information(1, 1));
+  }
 }

@@ -78,8 +78,13 @@ double LoopDetector::search_radius(const LoopKeyframe& older, const LoopKeyframe
 }
 
 std::optional<PlaceOffset> LoopDetector::walls_fit(const WallImage& walls, std::size_t position,
-                                                   double yaw) const {
+                                                   double yaw, CandidateSource source) const {
   const PlaceOffset o = place_offset(walls, descriptors_[position].walls, yaw, config_.walls);
+  if (source == CandidateSource::kPosition)
+    return o.overlap >= config_.position_min_wall_overlap &&
+                   o.offset.norm() <= config_.position_max_offset_m
+               ? std::optional<PlaceOffset>(o)
+               : std::nullopt;
   if (o.overlap < config_.min_wall_overlap || o.offset.norm() > config_.max_offset_m ||
       o.runner_up > config_.max_runner_up * o.overlap)
     return std::nullopt;
@@ -107,7 +112,8 @@ std::optional<LoopCandidate> LoopDetector::by_position(const LoopKeyframe& k,
   for (std::size_t i = 0; i < checks; ++i) {
     const LoopKeyframe& e = entries_[near[i].second];
     const double yaw = std::remainder(k.yaw_rad - e.yaw_rad, 2 * M_PI);
-    const std::optional<PlaceOffset> o = walls_fit(walls, near[i].second, yaw);
+    const std::optional<PlaceOffset> o =
+        walls_fit(walls, near[i].second, yaw, CandidateSource::kPosition);
     if (!o) continue;
     // The estimate's offset in the match's levelled frame, against the walls'.
     const Eigen::Vector2d expected = Eigen::Rotation2Dd(-e.yaw_rad) * (k.position - e.position);
@@ -145,8 +151,8 @@ std::optional<LoopCandidate> LoopDetector::by_scan_context(const LoopKeyframe& k
     matches.resize(config_.wall_checks);
   std::optional<LoopCandidate> best;
   for (const auto& [m, position] : matches) {
-    const std::optional<PlaceOffset> o =
-        walls_fit(d.walls, position, shift_yaw(m.shift, config_.context));
+    const std::optional<PlaceOffset> o = walls_fit(
+        d.walls, position, shift_yaw(m.shift, config_.context), CandidateSource::kScanContext);
     if (!o) continue;
     if (!best || o->overlap > best->walls.overlap)
       best = LoopCandidate{k.id,

@@ -55,7 +55,7 @@ Eigen::Vector3d start_position(const loop::LoopCandidate& c, const Eigen::Isomet
 // position (start_position), and judges the result.
 io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecord>& keyframes,
                    const std::vector<Eigen::Isometry3d>& poses, double storey_m,
-                   const LoopClosureConfig& cfg, Eigen::Isometry3d* match_to_query) {
+                   const LoopClosureConfig& cfg, VerifiedLoop* loop) {
   const KeyframeRecord &q = keyframes[c.query], &m = keyframes[c.match];
   const Eigen::Isometry3d &Tq = poses[c.query], &Tm = poses[c.match];
   io::MapLoop out;
@@ -98,7 +98,7 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
     out.reason = "moves the query farther than the odometry can have drifted";
   else
     out.accepted = true;
-  *match_to_query = r.pose;
+  *loop = {c.match, c.query, r.pose, r.translation_information};
   return out;
 }
 
@@ -139,10 +139,10 @@ LoopSearch search_loops(const std::vector<KeyframeRecord>& keyframes,
     out.query_ms.push_back(made_ms +
                            std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     if (!c) continue;
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    out.candidates.push_back(verify(*c, keyframes, poses, storey_m, cfg, &T));
+    VerifiedLoop loop;
+    out.candidates.push_back(verify(*c, keyframes, poses, storey_m, cfg, &loop));
     if (out.candidates.back().accepted) {
-      out.accepted.push_back({c->match, c->query, T});
+      out.accepted.push_back(loop);
       tied_at = path;
     }
   }
@@ -151,12 +151,19 @@ LoopSearch search_loops(const std::vector<KeyframeRecord>& keyframes,
 
 void add_loop_factors(graph::PoseGraph& graph, const std::vector<VerifiedLoop>& loops,
                       const LoopClosureConfig& c) {
-  graph::Matrix6d information = graph::Matrix6d::Zero();
-  information.topLeftCorner<3, 3>().diagonal().setConstant(1 / std::pow(c.rotation_sigma_rad, 2));
-  information.bottomRightCorner<3, 3>().diagonal().setConstant(1 /
-                                                               std::pow(c.translation_sigma_m, 2));
-  for (const VerifiedLoop& l : loops)
+  const double t2 = c.translation_sigma_m * c.translation_sigma_m;
+  for (const VerifiedLoop& l : loops) {
+    // The share of each direction the registration constrained, as the
+    // odometry's factors weigh theirs; every direction keeps a little.
+    const Eigen::Matrix3d& I = l.translation_information;
+    const Eigen::Matrix3d share =
+        I * (I + c.information_floor * Eigen::Matrix3d::Identity()).inverse();
+    graph::Matrix6d information = graph::Matrix6d::Zero();
+    information.topLeftCorner<3, 3>().diagonal().setConstant(1 / std::pow(c.rotation_sigma_rad, 2));
+    information.bottomRightCorner<3, 3>() =
+        0.5 * (share + share.transpose()) / t2 + 1e-6 / t2 * Eigen::Matrix3d::Identity();
     graph.add_loop(l.match, l.query, l.match_to_query, information);
+  }
 }
 
 }  // namespace munes::mapping

@@ -70,6 +70,15 @@ struct LoopDetectorConfig {
   double max_position_radius_m = 8.0;
   /// The nearest keyframes within the radius whose walls are checked.
   int position_checks = 5;
+  /// A position candidate's walls: the position says where the query stands,
+  /// so the walls need only show one place seen again: this share of the
+  /// query's wall cells on the match's (two views 2 m apart in one room
+  /// share about three quarters) ...
+  double position_min_wall_overlap = 0.75;
+  /// ... within a revisit's 2 m and half a wall cell. A ridge (a corridor)
+  /// is no reason to refuse: the estimate places the query along it, and the
+  /// loop's factor leaves that direction to the odometry (loop_closure.hpp) [m].
+  double position_max_offset_m = 2.25;
 };
 
 /// Where a candidate came from.
@@ -138,9 +147,10 @@ class LoopDetector {
   void release(const LoopKeyframe& k);
   /// The drift possible between an older entry and `k` [m].
   double search_radius(const LoopKeyframe& older, const LoopKeyframe& k) const;
-  /// Whether the walls of entry `position` seen from `k` at `yaw` pass the checks.
-  std::optional<PlaceOffset> walls_fit(const WallImage& walls, std::size_t position,
-                                       double yaw) const;
+  /// Whether the walls of entry `position` seen from `k` at `yaw` pass the
+  /// checks of a candidate from `source`.
+  std::optional<PlaceOffset> walls_fit(const WallImage& walls, std::size_t position, double yaw,
+                                       CandidateSource source) const;
   std::optional<LoopCandidate> by_position(const LoopKeyframe& k, const WallImage& walls) const;
   std::optional<LoopCandidate> by_scan_context(const LoopKeyframe& k,
                                                const LoopDescriptor& d) const;

@@ -49,11 +49,19 @@ struct LoopClosureConfig {
   /// degree [m], [rad].
   double translation_sigma_m = 0.05;
   double rotation_sigma_rad = 0.5 * 3.14159265358979 / 180;
+  /// The translation's information follows the registration's, as the
+  /// odometry's does (GraphConfig::information_floor): a direction the two
+  /// clouds constrain less than this (mean squared residual change for 1 m)
+  /// weighs little, so a loop in a corridor ties across it and not along.
+  double information_floor = 0.02;
 };
 
 struct VerifiedLoop {
   std::size_t match = 0, query = 0;  ///< keyframe indices
   Eigen::Isometry3d match_to_query;  ///< the query's pose in the match's frame
+  /// The registration's translation information, match's frame
+  /// (odometry::RegistrationResult::translation_information).
+  Eigen::Matrix3d translation_information = Eigen::Matrix3d::Identity();
 };
 
 struct LoopSearch {
