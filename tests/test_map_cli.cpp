@@ -130,7 +130,7 @@ TEST(MapCli, TheResultBagNeverOverwritesTheRecording) {
 // Total time and whether a ride is in an itinerary, from `plan --json`.
 std::pair<double, bool> plan(const fs::path& map, const std::string& car_floor) {
   const auto r = test::run_cli("plan --json --map " + map.string() +
-                               " --from 1:7,8 --to 2:7,8 --elevator E0=" + car_floor);
+                               " --from 1:6,8 --to 2:6,8 --elevator E0=" + car_floor);
   EXPECT_EQ(r.code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   bool ride = false;
@@ -143,7 +143,8 @@ std::pair<double, bool> plan(const fs::path& map, const std::string& car_floor) 
 }
 
 TEST(MapCli, PlansOnTheMappedFolderAsOnTheGroundTruth) {
-  // The paper's example: the same trip, the car waiting on one floor or the other.
+  // The paper's example as the demo plans it: the same trip, the car waiting
+  // on one floor or the other.
   for (const char* car : {"1", "2"}) {
     const auto truth = plan(tour().truth(), car);
     const auto mapped = plan(tour().map(), car);

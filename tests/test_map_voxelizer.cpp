@@ -12,6 +12,7 @@
 
 #include "munes/io/map_folder.hpp"
 #include "munes/planning/nav_graph.hpp"
+#include "munes/planning/planner.hpp"
 #include "munes/sim/building.hpp"
 #include "munes/sim/geometry.hpp"
 #include "munes/voxel/building_raster.hpp"
@@ -129,6 +130,51 @@ TEST(MapVoxelizer, StairsAloneConnectTheFloors) {
       if (e.mode != planning::MoveMode::kRide && !seen[e.to]) seen[e.to] = 1, open.push(e.to);
   }
   EXPECT_TRUE(reached_floor2);
+}
+
+namespace {
+
+// The tour's folder moved `dx` along x, without its elevators: the same
+// building on another phase of the voxel grid, stairs the only way up.
+io::MapFolder shifted_without_lifts(double dx) {
+  io::MapFolder f = tour_map();
+  for (auto* cloud : {&f.map, &f.ground})
+    for (io::MapPoint& p : *cloud) p.x += static_cast<float>(dx);
+  for (auto* poses : {&f.trajectory, &f.keyframes})
+    for (StampedPose& k : *poses) k.position.x() += dx;
+  f.elevators.clear();
+  return f;
+}
+
+}  // namespace
+
+TEST(MapVoxelizer, TheFlightsStaySeparateWhateverTheGridsPhase) {
+  // building1's stairwell: two flights side by side (x 1-2.3 and 2.3-3.6 m)
+  // joined by a half landing at y 0.5-1.4. A voxel straddling the divide
+  // let a route step from one flight to the other a level up, skipping the
+  // landing, on some phases of the grid and not on others (loops that moved
+  // the map by centimetres took the route from the lift to the stairs). Up
+  // both flights and across the landing is at least 8 m: two runs of 3.0 m
+  // and the landing's 1.35 m horizontally, 3.64 m up.
+  // Some phases lose the flights' connection altogether (issue 35): those
+  // are counted, not planned.
+  int planned = 0;
+  for (double dx = 0; dx < 0.5; dx += 0.1) {
+    const voxel::NavigationMap map = voxel::voxelize_map_folder(shifted_without_lifts(dx));
+    planning::Planner planner(map, {});
+    planning::Leg leg;
+    try {
+      leg = planner.plan({1, 2.33 + dx, 6.9}, {2, 2.30 + dx, 6.9}, planner.map_cars());
+    } catch (const planning::NoRouteError&) {
+      continue;
+    }
+    ++planned;
+    double stairs = 0;
+    for (const planning::Segment& s : leg.segments)
+      if (s.mode == planning::MoveMode::kStairs) stairs += s.length_m;
+    EXPECT_GE(stairs, 8.0) << "grid moved " << dx << " m";
+  }
+  EXPECT_GE(planned, 3);
 }
 
 TEST(MapVoxelizer, ElevatorE0ServesFloorsOneAndTwo) {

@@ -131,6 +131,136 @@ std::vector<Eigen::Vector3d> sample_path(const std::vector<StampedPose>& keyfram
   return out;
 }
 
+// A stairs voxel of one transition: where along the walk it lies (the
+// walked path's point nearest its centre, within a level of it) and how far
+// from that point.
+struct StairsCell {
+  VoxelIndex v;
+  bool walked = false;  ///< on the walked path itself
+  double arc_m = 0, off_m = 0;
+};
+
+// Stairs: the walked path of transition `tr` at the feet's height, made
+// 4-connected (the wall rule forbids lone diagonals), plus the N_z voxels
+// per z level with the most points within the stairs' half width at the
+// path's height there (the paper's rule, held to the walked surface).
+std::vector<StairsCell> stairs_cells(const io::MapFolder& folder, const io::MapTransition& tr,
+                                     const std::vector<Level>& levels, double lift, double s,
+                                     double sz, const MapVoxelizerOptions& o) {
+  const std::vector<StampedPose>& kf = folder.trajectory;
+  auto cell = [&](double x, double y, int zi) {
+    return VoxelIndex{static_cast<int>(std::lround(x / s)), static_cast<int>(std::lround(y / s)),
+                      zi};
+  };
+  std::size_t first = kf.size(), last = 0;
+  for (std::size_t k = 0; k < kf.size(); ++k)
+    if (kf[k].stamp >= tr.t_start && kf[k].stamp <= tr.t_end) first = std::min(first, k), last = k;
+  if (first >= kf.size()) return {};
+  first = first > 0 ? first - 1 : first;
+  last = std::min(last + 1, kf.size() - 1);
+  const std::vector<Eigen::Vector3d> path = sample_path(kf, first, last, lift, s / 4);
+  std::vector<double> arc(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
+
+  std::vector<StairsCell> out;
+  VoxelIndex previous{0, 0, 0};
+  bool has_previous = false;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Eigen::Vector3d& p = path[i];
+    if (level_near(levels, p.z(), o.ground_tolerance) >= 0) {
+      has_previous = false;
+      continue;  // flat floor parts are floor voxels already
+    }
+    const VoxelIndex v = cell(p.x(), p.y(), static_cast<int>(std::lround(p.z() / sz)));
+    if (has_previous && v.x != previous.x && v.y != previous.y)
+      out.push_back({{v.x, previous.y, previous.z}, true});
+    out.push_back({v, true});
+    previous = v;
+    has_previous = true;
+  }
+
+  IndexCounter near_path;
+  const double band = o.stairs_half_width, reach2 = band * band;
+  Eigen::Vector2d lo = path.front().head<2>(), hi = lo;
+  for (const Eigen::Vector3d& q : path)
+    lo = lo.cwiseMin(q.head<2>()), hi = hi.cwiseMax(q.head<2>());
+  for (const io::MapPoint& p : folder.map) {
+    if (p.x < lo.x() - band || p.x > hi.x() + band || p.y < lo.y() - band || p.y > hi.y() + band)
+      continue;
+    if (level_near(levels, p.z, o.ground_tolerance) >= 0) continue;  // non-ground voxels only
+    double best = reach2;
+    const Eigen::Vector3d* nearest = nullptr;
+    for (const Eigen::Vector3d& q : path) {
+      const double d2 = (q.x() - p.x) * (q.x() - p.x) + (q.y() - p.y) * (q.y() - p.y);
+      if (d2 <= best) best = d2, nearest = &q;
+    }
+    // Points on the walked surface, in voxels whose centre is within the band (not walls).
+    if (!nearest || std::abs(p.z - nearest->z()) > o.ground_tolerance) continue;
+    const VoxelIndex v = cell(p.x, p.y, static_cast<int>(std::lround(nearest->z() / sz)));
+    if (std::hypot(v.x * s - nearest->x(), v.y * s - nearest->y()) <= band) near_path.add(v);
+  }
+  std::map<int, std::vector<std::pair<int, VoxelIndex>>> per_level;
+  for (const VoxelIndex& v : near_path.keys()) per_level[v.z].push_back({near_path.count(v), v});
+  for (auto& [zi, list] : per_level) {
+    std::sort(list.begin(), list.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (std::size_t i = 0; i < list.size() && i < static_cast<std::size_t>(o.stairs_per_level);
+         ++i)
+      out.push_back({list[i].second, false});
+  }
+
+  // Where along the walk each voxel lies.
+  for (StairsCell& c : out) {
+    double best = 1e300;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      if (std::abs(path[i].z() - c.v.z * sz) > sz) continue;
+      const double d = std::hypot(path[i].x() - c.v.x * s, path[i].y() - c.v.y * s);
+      if (d < best) best = d, c.arc_m = arc[i], c.off_m = d;
+    }
+  }
+  return out;
+}
+
+// Two flights side by side (a half-landing stair) lie a voxel apart where
+// the walk passed them seconds apart: a voxel straddling what divides them
+// would let a route step from one flight to the other, a level up, without
+// the landing. Two horizontally adjacent stairs voxels a level or less
+// apart whose places along the walk differ by more than this lie on two
+// parts of it that it did not join there: along one part, neighbours lie
+// within a voxel's diagonal (0.7 m) of each other; two flights lie a
+// flight's run and the landing apart [m].
+constexpr double kSeparateFlightsM = 2.0;
+
+// The stairs voxels without those that straddle two parts of the walk: of
+// two such neighbours the one farther from its part goes (a walked one
+// stays).
+std::vector<VoxelIndex> separate_flights(const std::vector<StairsCell>& cells) {
+  VoxelHashMap at;
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    at.insert(cells[i].v, static_cast<std::int32_t>(i));
+  std::vector<bool> dropped(cells.size(), false);
+  constexpr int kSides[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const StairsCell& a = cells[i];
+    if (static_cast<std::size_t>(at.find(a.v)) != i) continue;  // a duplicate
+    for (const auto& d : kSides)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const int j = at.find({a.v.x + d[0], a.v.y + d[1], a.v.z + dz});
+        if (j < 0) continue;
+        const StairsCell& b = cells[static_cast<std::size_t>(j)];
+        if (std::abs(a.arc_m - b.arc_m) <= kSeparateFlightsM || a.walked) continue;
+        if (b.walked || a.off_m > b.off_m || (a.off_m == b.off_m && a.arc_m > b.arc_m))
+          dropped[i] = true;
+      }
+  }
+  std::vector<VoxelIndex> out;
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (static_cast<std::size_t>(at.find(cells[i].v)) == i && !dropped[i])
+      out.push_back(cells[i].v);
+  return out;
+}
+
 }  // namespace
 
 NavigationMap voxelize_map_folder(const io::MapFolder& folder, const MapVoxelizerOptions& o) {
@@ -222,66 +352,10 @@ NavigationMap voxelize_map_folder(const io::MapFolder& folder, const MapVoxelize
     if (floor_points.count(v) >= o.min_ground_points && !blocked.contains(v))
       add(v, VoxelKind::kFloor);
 
-  // Stairs: the walked path of each stairs transition at the feet's height,
-  // made 4-connected (the wall rule forbids lone diagonals), plus the N_z
-  // voxels per z level with the most points within the stairs' half width at
-  // the path's height there (the paper's rule, held to the walked surface).
   for (const io::MapTransition& tr : folder.transitions) {
     if (tr.kind != "stairs") continue;
-    std::size_t first = kf.size(), last = 0;
-    for (std::size_t k = 0; k < kf.size(); ++k)
-      if (kf[k].stamp >= tr.t_start && kf[k].stamp <= tr.t_end)
-        first = std::min(first, k), last = k;
-    if (first >= kf.size()) continue;
-    first = first > 0 ? first - 1 : first;
-    last = std::min(last + 1, kf.size() - 1);
-    const std::vector<Eigen::Vector3d> path = sample_path(kf, first, last, lift, s / 4);
-    VoxelIndex previous{0, 0, 0};
-    bool has_previous = false;
-    std::vector<VoxelIndex> centre;
-    for (const Eigen::Vector3d& p : path) {
-      if (level_near(levels, p.z(), o.ground_tolerance) >= 0) {
-        has_previous = false;
-        continue;  // flat floor parts are floor voxels already
-      }
-      const VoxelIndex v = cell(p.x(), p.y(), static_cast<int>(std::lround(p.z() / sz)));
-      if (has_previous && v.x != previous.x && v.y != previous.y)
-        centre.push_back({v.x, previous.y, previous.z});
-      centre.push_back(v);
-      previous = v;
-      has_previous = true;
-    }
-    for (const VoxelIndex& v : centre) add(v, VoxelKind::kStairs);
-
-    IndexCounter near_path;
-    const double band = o.stairs_half_width, reach2 = band * band;
-    Eigen::Vector2d lo = path.front().head<2>(), hi = lo;
-    for (const Eigen::Vector3d& q : path)
-      lo = lo.cwiseMin(q.head<2>()), hi = hi.cwiseMax(q.head<2>());
-    for (const io::MapPoint& p : folder.map) {
-      if (p.x < lo.x() - band || p.x > hi.x() + band || p.y < lo.y() - band || p.y > hi.y() + band)
-        continue;
-      if (level_near(levels, p.z, o.ground_tolerance) >= 0) continue;  // non-ground voxels only
-      double best = reach2;
-      const Eigen::Vector3d* nearest = nullptr;
-      for (const Eigen::Vector3d& q : path) {
-        const double d2 = (q.x() - p.x) * (q.x() - p.x) + (q.y() - p.y) * (q.y() - p.y);
-        if (d2 <= best) best = d2, nearest = &q;
-      }
-      // Points on the walked surface, in voxels whose centre is within the band (not walls).
-      if (!nearest || std::abs(p.z - nearest->z()) > o.ground_tolerance) continue;
-      const VoxelIndex v = cell(p.x, p.y, static_cast<int>(std::lround(nearest->z() / sz)));
-      if (std::hypot(v.x * s - nearest->x(), v.y * s - nearest->y()) <= band) near_path.add(v);
-    }
-    std::map<int, std::vector<std::pair<int, VoxelIndex>>> per_level;
-    for (const VoxelIndex& v : near_path.keys()) per_level[v.z].push_back({near_path.count(v), v});
-    for (auto& [zi, list] : per_level) {
-      std::sort(list.begin(), list.end(),
-                [](const auto& a, const auto& b) { return a.first > b.first; });
-      for (std::size_t i = 0; i < list.size() && i < static_cast<std::size_t>(o.stairs_per_level);
-           ++i)
-        add(list[i].second, VoxelKind::kStairs);
-    }
+    for (const VoxelIndex& v : separate_flights(stairs_cells(folder, tr, levels, lift, s, sz, o)))
+      add(v, VoxelKind::kStairs);
   }
 
   // Elevators: the vertical run; a floor the robot never boarded at gets a
