@@ -9,6 +9,7 @@
 #include <random>
 
 #include "munes/graph/pose_graph.hpp"
+#include "munes/mapping/graph_builder.hpp"
 #include "munes/mapping/loop_closure.hpp"
 #include "support/random_panels.hpp"
 
@@ -251,4 +252,33 @@ TEST(LoopClosure, APositionCandidateInACorridorIsVerifiedWhereScanContextSeesARi
     EXPECT_NEAR(l.match_to_query.translation().y(), 0.3, 0.05);
     EXPECT_LT(l.translation_information(0, 0), l.translation_information(1, 1));
   }
+}
+
+TEST(LoopClosure, KeyframesOnAStairwellsLandingAreOnItsFloor) {
+  // Floor 1 at z 0, floor 2 at 3.6 m; the barometer's transitions: stairs
+  // 10-40 s (1 -> 2), a ride 60-80 s (2 -> 1). The sensor 0.75 m high.
+  baro::FloorTrack track;
+  track.start_floor = 1;
+  baro::Transition up, down;
+  up.t_start = 10, up.t_end = 40, up.from_floor = 1, up.to_floor = 2;
+  up.kind = transit::TransitionKind::kStairs;
+  down.t_start = 60, down.t_end = 80, down.from_floor = 2, down.to_floor = 1;
+  down.kind = transit::TransitionKind::kElevator;
+  track.transitions = {up, down};
+  // (stamp, feet z): on floor 1; the stairwell's landing on floor 1; a step;
+  // the landing of floor 2 before the barometer says so; in the car at floor 2.
+  const std::vector<std::pair<double, double>> at = {
+      {5, 0.0}, {12, 0.01}, {20, 0.17}, {38, 3.62}, {62, 3.6}};
+  std::vector<KeyframeRecord> keyframes;
+  std::vector<Eigen::Isometry3d> poses;
+  for (const auto& [t, z] : at) {
+    KeyframeRecord k;
+    k.stamp = t;
+    keyframes.push_back(k);
+    poses.push_back(placed({0, 0, z + 0.75}));
+  }
+  const std::vector<KeyframePlace> places = place_keyframes(keyframes, track, 1.0);
+  const std::vector<int> labels =
+      loop_floor_labels(keyframes, places, track, poses, {{1, 0.0}, {2, 3.6}}, 0.75, 1.0);
+  EXPECT_EQ(labels, (std::vector<int>{1, 1, loop::kNoFloorLabel, 2, loop::kNoFloorLabel}));
 }

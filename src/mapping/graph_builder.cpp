@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "munes/core/statistics.hpp"
+#include "munes/loop/loop_detector.hpp"
 #include "munes/mapping/wall_direction.hpp"
 
 namespace munes::mapping {
@@ -52,6 +53,34 @@ std::vector<KeyframePlace> place_keyframes(const std::vector<KeyframeRecord>& ke
       if (t >= tr[i].t_start - guard_s) {
         p.on_floor = false;
         p.floor = tr[i].from_floor;
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+std::vector<int> loop_floor_labels(const std::vector<KeyframeRecord>& keyframes,
+                                   const std::vector<KeyframePlace>& places,
+                                   const baro::FloorTrack& track,
+                                   const std::vector<Eigen::Isometry3d>& poses,
+                                   const std::map<int, double>& floor_level, double sensor_height_m,
+                                   double guard_s) {
+  constexpr double kOnTheFloorM = 0.06;  // risers are 0.15-0.19 m
+  std::vector<int> out(keyframes.size(), loop::kNoFloorLabel);
+  for (std::size_t k = 0; k < keyframes.size(); ++k) {
+    if (places[k].on_floor) {
+      out[k] = places[k].floor;
+      continue;
+    }
+    const double t = keyframes[k].stamp;
+    const double feet = poses[k].translation().z() - sensor_height_m;
+    for (const baro::Transition& tr : track.transitions) {
+      if (t < tr.t_start - guard_s || t > tr.t_end + guard_s) continue;
+      if (tr.kind != transit::TransitionKind::kStairs) break;
+      for (const int f : {tr.from_floor, tr.to_floor}) {
+        const auto z = floor_level.find(f);
+        if (z != floor_level.end() && std::abs(feet - z->second) <= kOnTheFloorM) out[k] = f;
       }
       break;
     }

@@ -347,12 +347,14 @@ MapResult Mapper::finish(bool use_pressure,
   sum.optimisation = built.graph.optimize(config_.graph.max_iterations);
   std::optional<std::vector<io::MapLoop>> loop_records;
   if (config_.loops.enabled) {
-    std::vector<int> floor_of(keyframes_.size());
     std::vector<Eigen::Isometry3d> before(keyframes_.size());
-    for (std::size_t k = 0; k < keyframes_.size(); ++k) {
-      floor_of[k] = places[k].on_floor ? places[k].floor : loop::kNoFloorLabel;
-      before[k] = built.graph.pose(k);
-    }
+    for (std::size_t k = 0; k < keyframes_.size(); ++k) before[k] = built.graph.pose(k);
+    std::map<int, double> level;
+    for (const auto& [label, var] : built.floor_variable)
+      level[label] = built.graph.floor_altitude(var);
+    const std::vector<int> floor_of =
+        loop_floor_labels(keyframes_, places, out.track, before, level, sum.sensor_height_m,
+                          config_.graph.floor_guard_s);
     LoopSearch loops =
         search_loops(keyframes_, loop_descriptors_, floor_of, before, sum.sensor_height_m,
                      config_.baro.tracker.storey_m, config_.loops);

@@ -25,6 +25,21 @@ struct KeyframePlace {
 std::vector<KeyframePlace> place_keyframes(const std::vector<KeyframeRecord>& keyframes,
                                            const baro::FloorTrack& track, double guard_s);
 
+/// The loop search's floor label of each keyframe: its floor where it stands
+/// on one; inside a stairs transition (within `guard_s`), the floor whose
+/// level (`floor_level`: ground z per label) its feet are at, within a third
+/// of a riser: the barometer's plateau begins seconds after the robot steps
+/// off the stairs (its trailing mean lags) while the LiDAR's height already
+/// shows the floor, and a stairwell's landing is part of its floor.
+/// loop::kNoFloorLabel elsewhere (on the steps, in a car). `poses`: the
+/// keyframes' sensor poses.
+std::vector<int> loop_floor_labels(const std::vector<KeyframeRecord>& keyframes,
+                                   const std::vector<KeyframePlace>& places,
+                                   const baro::FloorTrack& track,
+                                   const std::vector<Eigen::Isometry3d>& poses,
+                                   const std::map<int, double>& floor_level, double sensor_height_m,
+                                   double guard_s);
+
 /// The 6x6 information (rotation, translation; in keyframe `from`'s frame)
 /// of the odometry between keyframes `from` and `to`: the mean of their
 /// scans' translation information, each direction's share I / (I + floor),
