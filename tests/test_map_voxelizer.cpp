@@ -177,6 +177,55 @@ TEST(MapVoxelizer, TheFlightsStaySeparateWhateverTheGridsPhase) {
   EXPECT_GE(planned, 3);
 }
 
+namespace {
+
+// One floor of two rooms (x 0-5 and 5.2-10 m, y 0-5 m) parted by a wall
+// with a 0.7 m door at y 2.15-2.85 m, walked through at a slant from (2, 0.5) to
+// (8, 4.5), everything moved by `shift`.
+io::MapFolder door_walked_at_a_slant(const Eigen::Vector2d& shift) {
+  io::MapFolder f;
+  f.floors.push_back({1, 0.0, 0.0, 10, 0.0});
+  auto point = [&](double x, double y, double z, std::uint16_t ring) {
+    return io::MapPoint{static_cast<float>(x + shift.x()),
+                        static_cast<float>(y + shift.y()),
+                        static_cast<float>(z),
+                        0.f,
+                        ring,
+                        1};
+  };
+  for (double x = 0; x <= 10; x += 0.05)
+    for (double y = 0; y <= 5; y += 0.05)
+      if (x < 5.0 || x > 5.2 || (y > 2.15 && y < 2.85)) f.ground.push_back(point(x, y, 0, 2));
+  for (double y = 0; y <= 5; y += 0.05)
+    for (double z = 0.2; z <= 2.0; z += 0.1)
+      if (y <= 2.15 || y >= 2.85)
+        for (const double x : {5.0, 5.2}) f.map.push_back(point(x, y, z, 10));
+  f.map.insert(f.map.end(), f.ground.begin(), f.ground.end());
+  for (int k = 0; k <= 60; ++k) {
+    StampedPose p;
+    p.stamp = k * 0.1;
+    p.position = Eigen::Vector3d(2 + 0.1 * k + shift.x(), 0.5 + 4.0 / 60 * k + shift.y(), 0.75);
+    f.trajectory.push_back(p);
+  }
+  f.keyframes = f.trajectory;
+  return f;
+}
+
+}  // namespace
+
+TEST(MapVoxelizer, ADoorWalkedThroughAtASlantJoinsItsRoomsWhateverTheGridsPhase) {
+  // The door is too narrow for the clearance but where the robot walked; the
+  // walked cells must join the rooms as moves, not as lone diagonals.
+  for (double dx = 0; dx < 0.5; dx += 0.1)
+    for (double dy = 0; dy < 0.5; dy += 0.1) {
+      const voxel::NavigationMap map =
+          voxel::voxelize_map_folder(door_walked_at_a_slant(Eigen::Vector2d(dx, dy)));
+      planning::Planner planner(map, {});
+      EXPECT_NO_THROW(planner.plan({1, 1 + dx, 1 + dy}, {1, 9 + dx, 4 + dy}, planner.map_cars()))
+          << "grid moved " << dx << ", " << dy << " m";
+    }
+}
+
 TEST(MapVoxelizer, ElevatorE0ServesFloorsOneAndTwo) {
   const voxel::NavigationMap& map = tour_navigation();
   const int e = map.elevator_index("E0");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "munes/core/error.hpp"
@@ -335,7 +336,11 @@ NavigationMap voxelize_map_folder(const io::MapFolder& folder, const MapVoxelize
     });
   };
 
-  // Where the robot walked is free whatever the clearance says (doors, the car).
+  // Where the robot walked is free whatever the clearance says (doors, the
+  // car), 4-connected: a step between two diagonal cells crossed one of the
+  // two corner cells (the one nearer the step's middle), and a lone diagonal
+  // is no move (the wall rule), so a door walked through at a slant would
+  // otherwise part the floors on either side on some phases of the grid.
   const double lift = sensor_height(folder, levels);
   std::vector<std::pair<VoxelIndex, VoxelKind>> voxels;
   VoxelHashMap taken;
@@ -343,11 +348,27 @@ NavigationMap voxelize_map_folder(const io::MapFolder& folder, const MapVoxelize
     if (!in_shaft(v) && taken.insert(v, 1)) voxels.push_back({v, kind});
   };
   const std::vector<StampedPose>& kf = folder.trajectory;
-  if (!kf.empty())
+  if (!kf.empty()) {
+    std::optional<std::pair<VoxelIndex, Eigen::Vector3d>> previous;
     for (const Eigen::Vector3d& p : sample_path(kf, 0, kf.size() - 1, lift, s / 4)) {
       const int k = level_near(levels, p.z(), 0.15);
-      if (k >= 0) add(cell(p.x(), p.y(), levels[k].zi), VoxelKind::kFloor);
+      if (k < 0) {
+        previous.reset();
+        continue;
+      }
+      const VoxelIndex v = cell(p.x(), p.y(), levels[k].zi);
+      if (previous && previous->first.z == v.z && v.x != previous->first.x &&
+          v.y != previous->first.y) {
+        const Eigen::Vector2d middle = 0.5 * (p + previous->second).head<2>();
+        const VoxelIndex a{v.x, previous->first.y, v.z}, b{previous->first.x, v.y, v.z};
+        const double da = (Eigen::Vector2d(a.x * s, a.y * s) - middle).norm();
+        const double db = (Eigen::Vector2d(b.x * s, b.y * s) - middle).norm();
+        add(da <= db ? a : b, VoxelKind::kFloor);
+      }
+      add(v, VoxelKind::kFloor);
+      previous = {v, p};
     }
+  }
   for (const VoxelIndex& v : floor_points.keys())
     if (floor_points.count(v) >= o.min_ground_points && !blocked.contains(v))
       add(v, VoxelKind::kFloor);
