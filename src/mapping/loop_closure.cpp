@@ -37,6 +37,13 @@ std::vector<Eigen::Vector3d> cloud_of(const KeyframeRecord& k) {
   return pts;
 }
 
+// The share of each translation direction that a registration's information
+// `I` (normalised: the mean squared residual change for 1 m) constrains,
+// against `floor`: near 1 where the clouds pin it, near 0 along a corridor.
+Eigen::Matrix3d constrained_share(const Eigen::Matrix3d& I, double floor) {
+  return I * (I + floor * Eigen::Matrix3d::Identity()).inverse();
+}
+
 // Where the registration starts: the query's estimate where the walls put it
 // within their own resolution of it (the estimate is the finer), else where
 // the walls put it (the estimate has drifted, or the match is a look-alike
@@ -83,6 +90,11 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
   out.rms_m = r.rms_residual;
   const Eigen::Isometry3d graph = Tm.inverse() * Tq;
   out.correction_m = (r.pose.translation() - graph.translation()).norm();
+  // Where the clouds cannot tell (along a corridor) the registration slides
+  // freely: there the estimate says where the query stands.
+  const Eigen::Matrix3d share = constrained_share(r.translation_information, cfg.information_floor);
+  const Eigen::Vector3d seen =
+      graph.translation() + share * (r.pose.translation() - graph.translation());
   const double turn = std::remainder(yaw_of(Tm * r.pose) - yaw_of(Tq), 2 * M_PI);
   if (r.failed)
     out.reason = "registration failed";
@@ -90,12 +102,12 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
     out.reason = "fitness below the threshold";
   else if (out.rms_m > cfg.max_rms_m)
     out.reason = "registration RMS above the threshold";
-  else if ((Tm.linear() * r.pose.translation()).head<2>().norm() > cfg.max_separation_m)
+  else if (out.correction_m > c.search_radius_m)
+    out.reason = "moves the query farther than the odometry can have drifted";
+  else if ((Tm.linear() * seen).head<2>().norm() > cfg.max_separation_m)
     out.reason = "the keyframes stand too far apart";
   else if (std::abs(turn) > cfg.max_yaw_disagreement_rad)
     out.reason = "turns the map's heading too far";
-  else if (out.correction_m > c.search_radius_m)
-    out.reason = "moves the query farther than the odometry can have drifted";
   else
     out.accepted = true;
   *loop = {c.match, c.query, r.pose, r.translation_information};
@@ -155,9 +167,7 @@ void add_loop_factors(graph::PoseGraph& graph, const std::vector<VerifiedLoop>& 
   for (const VerifiedLoop& l : loops) {
     // The share of each direction the registration constrained, as the
     // odometry's factors weigh theirs; every direction keeps a little.
-    const Eigen::Matrix3d& I = l.translation_information;
-    const Eigen::Matrix3d share =
-        I * (I + c.information_floor * Eigen::Matrix3d::Identity()).inverse();
+    const Eigen::Matrix3d share = constrained_share(l.translation_information, c.information_floor);
     graph::Matrix6d information = graph::Matrix6d::Zero();
     information.topLeftCorner<3, 3>().diagonal().setConstant(1 / std::pow(c.rotation_sigma_rad, 2));
     information.bottomRightCorner<3, 3>() =
