@@ -48,13 +48,18 @@ Eigen::Matrix3d constrained_share(const Eigen::Matrix3d& I, double floor) {
 // within their own resolution of it (the estimate is the finer), else where
 // the walls put it (the estimate has drifted, or the match is a look-alike
 // place elsewhere, which the drift's radius then refuses); either way at the
-// candidate's yaw and the estimate's height.
+// candidate's yaw and the estimate's height. Walls that fit as well along a
+// ridge (a corridor) place nothing: the estimate.
+bool walls_place(const loop::LoopCandidate& c, const LoopClosureConfig& cfg) {
+  return c.walls.runner_up <= cfg.detector.max_runner_up * c.walls.overlap;
+}
 Eigen::Vector3d start_position(const loop::LoopCandidate& c, const Eigen::Isometry3d& Tq,
-                               const Eigen::Isometry3d& Tm, double walls_resolution_m) {
+                               const Eigen::Isometry3d& Tm, const LoopClosureConfig& cfg) {
   const Eigen::Matrix3d heading = yaw_rotation(yaw_of(Tm));
   const Eigen::Vector3d estimate = heading.transpose() * (Tq.translation() - Tm.translation());
   const Eigen::Vector2d walls = c.walls.offset.cast<double>();
-  if ((estimate.head<2>() - walls).norm() <= walls_resolution_m) return Tq.translation();
+  if (!walls_place(c, cfg) || (estimate.head<2>() - walls).norm() <= 2 * cfg.detector.walls.cell_m)
+    return Tq.translation();
   return Tm.translation() + heading * Eigen::Vector3d(walls.x(), walls.y(), estimate.z());
 }
 
@@ -79,7 +84,7 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
   }
   Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
   guess.linear() = yaw_rotation(yaw_of(Tm) + c.yaw_rad) * tilt_of(Tq);
-  guess.translation() = start_position(c, Tq, Tm, 2 * cfg.detector.walls.cell_m);
+  guess.translation() = start_position(c, Tq, Tm, cfg);
   const Eigen::Isometry3d initial = Tm.inverse() * guess;
 
   odometry::LocalMap map;
@@ -95,6 +100,15 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
   const Eigen::Matrix3d share = constrained_share(r.translation_information, cfg.information_floor);
   const Eigen::Vector3d seen =
       graph.translation() + share * (r.pose.translation() - graph.translation());
+  // The registration and the walls are two measures of one place: where the
+  // registration ends farther from the walls' fit than their resolution, it
+  // slid (a corridor's few features) or locked onto something else.
+  const Eigen::Matrix3d heading = yaw_rotation(yaw_of(Tm));
+  const Eigen::Vector2d registered =
+      (heading.transpose() * Tm.linear() * r.pose.translation()).head<2>();
+  const bool walls_agree =
+      !walls_place(c, cfg) ||
+      (registered - c.walls.offset.cast<double>()).norm() <= 2 * cfg.detector.walls.cell_m;
   const double turn = std::remainder(yaw_of(Tm * r.pose) - yaw_of(Tq), 2 * M_PI);
   if (r.failed)
     out.reason = "registration failed";
@@ -104,6 +118,8 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
     out.reason = "registration RMS above the threshold";
   else if (out.correction_m > c.search_radius_m)
     out.reason = "moves the query farther than the odometry can have drifted";
+  else if (!walls_agree)
+    out.reason = "the registration ends away from where the walls place the query";
   else if ((Tm.linear() * seen).head<2>().norm() > cfg.max_separation_m)
     out.reason = "the keyframes stand too far apart";
   else if (std::abs(turn) > cfg.max_yaw_disagreement_rad)
