@@ -11,6 +11,7 @@
 #include "interrupt.hpp"
 #include "munes/core/error.hpp"
 #include "munes/core/version.hpp"
+#include "munes/sim/building.hpp"
 #include "option_defaults.hpp"
 #include "report.hpp"
 
@@ -21,6 +22,14 @@ void one_line_error(const std::string& what) {
   for (char& c : line)
     if (c == '\n') c = ' ';
   std::fprintf(stderr, "munes: error: %s\n", line.c_str());
+}
+
+// The simulator's presets, as the help names them.
+std::string preset_list() {
+  std::string out;
+  for (const std::string& name : munes::sim::preset_names())
+    out += (out.empty() ? "" : ", ") + name;
+  return out;
 }
 
 }  // namespace
@@ -79,8 +88,7 @@ int main(int argc, char** argv) {
   simulate->add_option("--scenario", sim.scenario, "stairs | elevator | same-floor | tour")
       ->capture_default_str();
   simulate->add_option("--route", sim.route, "YAML route (start and steps) instead of a scenario");
-  simulate
-      ->add_option("--building", sim.building, "preset (building1, tower5, campus) or YAML spec")
+  simulate->add_option("--building", sim.building, "preset (" + preset_list() + ") or YAML spec")
       ->capture_default_str();
   simulate->add_option("--seed", sim.seed, "random seed")->capture_default_str();
   simulate->add_option("--duration", sim.duration, "stretch or cut the run to this length [s]");
