@@ -102,18 +102,28 @@ std::vector<std::string> accepted_sources(const LoopSearch& s, const Walk& run, 
   return out;
 }
 
-// The place passed, a walk elsewhere, and the place passed again `side`
-// metres off the first pass; first..last: the second pass's keyframes.
+// The second pass of passed_twice: where its place stands, how far off
+// the first pass's line it runs, how far off the truth the map puts it, and
+// the walk before it [m].
+struct SecondPass {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double side = 0;
+  Eigen::Vector2d drift = Eigen::Vector2d::Zero();
+  double walk_m = 40;
+};
+
+// The place passed at the origin, a walk elsewhere, and the place passed
+// again as `second` says; first..last: the second pass's keyframes.
 struct TwoPasses {
   Walk run;
   std::size_t first = 0, last = 0;
 };
-TwoPasses passed_twice(const std::vector<Eigen::Vector3d>& place, double side) {
+TwoPasses passed_twice(const std::vector<Eigen::Vector3d>& place, const SecondPass& second) {
   TwoPasses p;
   p.run.visit(place, {0, 0});
-  p.run.walk(40);
+  p.run.walk(second.walk_m);
   p.first = p.run.keyframes.size();
-  p.run.visit(place, {0, 0}, side);
+  p.run.visit(place, second.centre, second.side, second.drift);
   p.last = p.run.keyframes.size() - 1;
   return p;
 }
@@ -131,7 +141,7 @@ LoopClosureConfig every_query(bool positions) {
 TEST(LoopClosure, APositionCandidateWhereScanContextFindsNone) {
   // The room passed again 1.2 m to the side of the first pass: Scan Context's
   // rings change with the sensor's place, the walls and the position do not.
-  const auto [run, first, last] = passed_twice(room(1), 1.2);
+  const auto [run, first, last] = passed_twice(room(1), {.side = 1.2});
   EXPECT_TRUE(accepted_sources(run.search(every_query(false)), run, first, last).empty());
   const std::vector<std::string> found =
       accepted_sources(run.search(every_query(true)), run, first, last);
@@ -142,15 +152,9 @@ TEST(LoopClosure, APositionCandidateWhereScanContextFindsNone) {
 TEST(LoopClosure, ALookAlikeRoomOnTheSameFloorIsRefused) {
   // Two rooms of one layout 30 m apart on one floor: Scan Context and the
   // walls match them, the odometry cannot have drifted 30 m in 60 m of path.
-  const std::vector<Eigen::Vector3d> r = room(2);
-  Walk run;
-  run.visit(r, {0, 0});
-  run.walk(30);
-  const std::size_t first = run.keyframes.size();
-  run.visit(r, {30, 0});
-  LoopClosureConfig config;
-  config.loop_spacing_m = 0;
-  const LoopSearch s = run.search(config);
+  const auto [run, first, last] =
+      passed_twice(room(2), {.centre = Eigen::Vector2d(30, 0), .walk_m = 30});
+  const LoopSearch s = run.search(every_query(true));
   EXPECT_TRUE(s.accepted.empty());
   int refused_by_drift = 0;
   for (const io::MapLoop& l : s.candidates) {
@@ -163,17 +167,12 @@ TEST(LoopClosure, ALookAlikeRoomOnTheSameFloorIsRefused) {
 TEST(LoopClosure, ScanContextClosesWhatTheDriftCarriedPastThePositionsReach) {
   // After a long way round the map puts the second pass 2.5 m off: past the
   // position's floor, within the drift a 1 km path allows.
-  const std::vector<Eigen::Vector3d> r = room(3);
-  Walk run;
-  run.visit(r, {0, 0});
-  run.walk(1000);
-  const std::size_t first = run.keyframes.size();
-  run.visit(r, {0, 0}, 0, {2.5, 0});
-  LoopClosureConfig config;
-  config.loop_spacing_m = 0;
+  const auto [run, first, last] =
+      passed_twice(room(3), {.drift = Eigen::Vector2d(2.5, 0), .walk_m = 1000});
+  LoopClosureConfig config = every_query(true);
   config.detector.max_position_radius_m = 2.0;  // positions only within their floor
   const LoopSearch s = run.search(config);
-  const std::vector<std::string> found = accepted_sources(s, run, first, run.keyframes.size() - 1);
+  const std::vector<std::string> found = accepted_sources(s, run, first, last);
   ASSERT_FALSE(found.empty());
   for (const std::string& src : found) EXPECT_EQ(src, "scan_context");
   for (const VerifiedLoop& l : s.accepted)  // the registration undid the drift
@@ -181,11 +180,7 @@ TEST(LoopClosure, ScanContextClosesWhatTheDriftCarriedPastThePositionsReach) {
 }
 
 TEST(LoopClosure, DescriptorsMadeAsAddedGiveTheSameSearch) {
-  const std::vector<Eigen::Vector3d> r = room(4);
-  Walk run;
-  run.visit(r, {0, 0});
-  run.walk(40);
-  run.visit(r, {0, 0}, 0.5);
+  const Walk run = passed_twice(room(4), {.side = 0.5}).run;
   LoopClosureConfig config;
   KeyframeDescriptors made;
   made.context = config.detector.context, made.walls = config.detector.walls;
@@ -242,7 +237,7 @@ TEST(LoopClosure, APositionCandidateInACorridorIsVerifiedWhereScanContextSeesARi
         if (std::fmod(std::abs(x) + 100, 6.0) > 1.0) corridor.emplace_back(x, y, h);
   for (double x = -20; x <= 20; x += 0.1)
     for (double y = -1.2; y <= 1.2; y += 0.1) corridor.emplace_back(x, y, 0);
-  const auto [run, first, last] = passed_twice(corridor, 0.3);
+  const auto [run, first, last] = passed_twice(corridor, {.side = 0.3});
   EXPECT_TRUE(accepted_sources(run.search(every_query(false)), run, first, last).empty());
   const LoopSearch s = run.search(every_query(true));
   const std::vector<std::string> found = accepted_sources(s, run, first, last);

@@ -86,7 +86,7 @@ std::optional<PlaceOffset> LoopDetector::walls_fit(const WallImage& walls, std::
                ? std::optional<PlaceOffset>(o)
                : std::nullopt;
   if (o.overlap < config_.min_wall_overlap || o.offset.norm() > config_.max_offset_m ||
-      o.runner_up > config_.max_runner_up * o.overlap)
+      !o.peaked(config_.max_runner_up))
     return std::nullopt;
   return o;
 }
@@ -98,26 +98,33 @@ std::optional<LoopCandidate> LoopDetector::by_position(const LoopKeyframe& k,
                                                        const WallImage& walls) const {
   const auto found = searchable_.find(tree_key(k.floor_label));
   if (found == searchable_.end()) return std::nullopt;
-  std::vector<std::pair<double, std::size_t>> near;  // distance, entry
+  struct Near {
+    double distance, radius;
+    std::size_t position;
+    bool operator<(const Near& o) const {
+      return distance != o.distance ? distance < o.distance : position < o.position;
+    }
+  };
+  std::vector<Near> near;
   for (std::size_t position : found->second) {
     const LoopKeyframe& e = entries_[position];
     const double radius = search_radius(e, k);
     if (radius > config_.max_position_radius_m) continue;
     const double d = (e.position - k.position).norm();
-    if (d <= radius) near.push_back({d, position});
+    if (d <= radius) near.push_back({d, radius, position});
   }
   const std::size_t checks = std::min<std::size_t>(config_.position_checks, near.size());
   std::partial_sort(near.begin(), near.begin() + checks, near.end());
   std::optional<LoopCandidate> best;
   for (std::size_t i = 0; i < checks; ++i) {
-    const LoopKeyframe& e = entries_[near[i].second];
+    const LoopKeyframe& e = entries_[near[i].position];
     const double yaw = std::remainder(k.yaw_rad - e.yaw_rad, 2 * M_PI);
     const std::optional<PlaceOffset> o =
-        walls_fit(walls, near[i].second, yaw, CandidateSource::kPosition);
+        walls_fit(walls, near[i].position, yaw, CandidateSource::kPosition);
     if (!o) continue;
     // The estimate's offset in the match's levelled frame, against the walls'.
     const Eigen::Vector2d expected = Eigen::Rotation2Dd(-e.yaw_rad) * (k.position - e.position);
-    const double radius = search_radius(e, k);
+    const double radius = near[i].radius;
     if ((o->offset.cast<double>() - expected).norm() > radius) continue;
     if (!best || o->overlap > best->walls.overlap)
       best = LoopCandidate{k.id, e.id, CandidateSource::kPosition, 1.0, o->yaw_rad, *o, radius};

@@ -102,8 +102,7 @@ graph::Matrix6d odometry_information(const std::vector<ScanRecord>& scans,
   // No registered scan in between (a held pose): its translation is the
   // prediction's, about as good as one scan of moderate walls.
   mean = n ? Eigen::Matrix3d(mean / n) : Eigen::Matrix3d(0.1 * Eigen::Matrix3d::Identity());
-  const Eigen::Matrix3d share =
-      mean * (mean + c.information_floor * Eigen::Matrix3d::Identity()).inverse();
+  const Eigen::Matrix3d share = graph::constrained_share(mean, c.information_floor);
   Eigen::Matrix3d world =
       0.5 * (share + share.transpose()) / (c.translation_sigma_m * c.translation_sigma_m);
   // Every direction keeps a little, so that the graph is never singular.

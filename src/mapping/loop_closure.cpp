@@ -37,28 +37,19 @@ std::vector<Eigen::Vector3d> cloud_of(const KeyframeRecord& k) {
   return pts;
 }
 
-// The share of each translation direction that a registration's information
-// `I` (normalised: the mean squared residual change for 1 m) constrains,
-// against `floor`: near 1 where the clouds pin it, near 0 along a corridor.
-Eigen::Matrix3d constrained_share(const Eigen::Matrix3d& I, double floor) {
-  return I * (I + floor * Eigen::Matrix3d::Identity()).inverse();
-}
-
 // Where the registration starts: the query's estimate where the walls put it
 // within their own resolution of it (the estimate is the finer), else where
 // the walls put it (the estimate has drifted, or the match is a look-alike
 // place elsewhere, which the drift's radius then refuses); either way at the
 // candidate's yaw and the estimate's height. Walls that fit as well along a
 // ridge (a corridor) place nothing: the estimate.
-bool walls_place(const loop::LoopCandidate& c, const LoopClosureConfig& cfg) {
-  return c.walls.runner_up <= cfg.detector.max_runner_up * c.walls.overlap;
-}
 Eigen::Vector3d start_position(const loop::LoopCandidate& c, const Eigen::Isometry3d& Tq,
                                const Eigen::Isometry3d& Tm, const LoopClosureConfig& cfg) {
   const Eigen::Matrix3d heading = yaw_rotation(yaw_of(Tm));
   const Eigen::Vector3d estimate = heading.transpose() * (Tq.translation() - Tm.translation());
   const Eigen::Vector2d walls = c.walls.offset.cast<double>();
-  if (!walls_place(c, cfg) || (estimate.head<2>() - walls).norm() <= 2 * cfg.detector.walls.cell_m)
+  if (!c.walls.peaked(cfg.detector.max_runner_up) ||
+      (estimate.head<2>() - walls).norm() <= 2 * cfg.detector.walls.cell_m)
     return Tq.translation();
   return Tm.translation() + heading * Eigen::Vector3d(walls.x(), walls.y(), estimate.z());
 }
@@ -97,7 +88,8 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
   out.correction_m = (r.pose.translation() - graph.translation()).norm();
   // Where the clouds cannot tell (along a corridor) the registration slides
   // freely: there the estimate says where the query stands.
-  const Eigen::Matrix3d share = constrained_share(r.translation_information, cfg.information_floor);
+  const Eigen::Matrix3d share =
+      graph::constrained_share(r.translation_information, cfg.information_floor);
   const Eigen::Vector3d seen =
       graph.translation() + share * (r.pose.translation() - graph.translation());
   // The registration and the walls are two measures of one place: where the
@@ -107,7 +99,7 @@ io::MapLoop verify(const loop::LoopCandidate& c, const std::vector<KeyframeRecor
   const Eigen::Vector2d registered =
       (heading.transpose() * Tm.linear() * r.pose.translation()).head<2>();
   const bool walls_agree =
-      !walls_place(c, cfg) ||
+      !c.walls.peaked(cfg.detector.max_runner_up) ||
       (registered - c.walls.offset.cast<double>()).norm() <= 2 * cfg.detector.walls.cell_m;
   const double turn = std::remainder(yaw_of(Tm * r.pose) - yaw_of(Tq), 2 * M_PI);
   if (r.failed)
@@ -183,7 +175,8 @@ void add_loop_factors(graph::PoseGraph& graph, const std::vector<VerifiedLoop>& 
   for (const VerifiedLoop& l : loops) {
     // The share of each direction the registration constrained, as the
     // odometry's factors weigh theirs; every direction keeps a little.
-    const Eigen::Matrix3d share = constrained_share(l.translation_information, c.information_floor);
+    const Eigen::Matrix3d share =
+        graph::constrained_share(l.translation_information, c.information_floor);
     graph::Matrix6d information = graph::Matrix6d::Zero();
     information.topLeftCorner<3, 3>().diagonal().setConstant(1 / std::pow(c.rotation_sigma_rad, 2));
     information.bottomRightCorner<3, 3>() =

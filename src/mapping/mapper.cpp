@@ -323,9 +323,8 @@ MapResult Mapper::finish(bool use_pressure,
     options.scan_cues = cues_.cues();
     options.scan_cue_config = config_.scan_cues;
     baro::BaroResult baro = baro::process_pressure(pressure_, options);
-    if (baro.samples.rejected() > 0 || baro.samples.clock_jumps > 0)
-      sum.warnings.push_back("pressure samples: " + baro.samples.summary());
-    sum.warnings.insert(sum.warnings.end(), baro.samples.events.begin(), baro.samples.events.end());
+    const std::vector<std::string> dropped = baro.samples.warnings();
+    sum.warnings.insert(sum.warnings.end(), dropped.begin(), dropped.end());
     out.track = std::move(baro.track);
     altitudes = std::move(baro.altitudes);
     remeasure_transitions(out.track, scans_, altitudes, config_.baro.tracker, config_.levels);

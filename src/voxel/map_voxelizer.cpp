@@ -132,6 +132,11 @@ std::vector<Eigen::Vector3d> sample_path(const std::vector<StampedPose>& keyfram
   return out;
 }
 
+// The voxel of horizontal side `s` whose centre is nearest (x, y), at level `zi`.
+VoxelIndex cell_at(double x, double y, int zi, double s) {
+  return {static_cast<int>(std::lround(x / s)), static_cast<int>(std::lround(y / s)), zi};
+}
+
 // A stairs voxel of one transition: where along the walk it lies (the
 // walked path's point nearest its centre, within a level of it) and how far
 // from that point.
@@ -149,10 +154,7 @@ std::vector<StairsCell> stairs_cells(const io::MapFolder& folder, const io::MapT
                                      const std::vector<Level>& levels, double lift, double s,
                                      double sz, const MapVoxelizerOptions& o) {
   const std::vector<StampedPose>& kf = folder.trajectory;
-  auto cell = [&](double x, double y, int zi) {
-    return VoxelIndex{static_cast<int>(std::lround(x / s)), static_cast<int>(std::lround(y / s)),
-                      zi};
-  };
+  auto cell = [&](double x, double y, int zi) { return cell_at(x, y, zi, s); };
   std::size_t first = kf.size(), last = 0;
   for (std::size_t k = 0; k < kf.size(); ++k)
     if (kf[k].stamp >= tr.t_start && kf[k].stamp <= tr.t_end) first = std::min(first, k), last = k;
@@ -278,10 +280,7 @@ NavigationMap voxelize_map_folder(const io::MapFolder& folder, const MapVoxelize
     sz = spacing / std::max(1L, std::lround(spacing / s));
   }
   for (Level& l : levels) l.zi = static_cast<int>(std::lround(l.z / sz));
-  auto cell = [&](double x, double y, int zi) {
-    return VoxelIndex{static_cast<int>(std::lround(x / s)), static_cast<int>(std::lround(y / s)),
-                      zi};
-  };
+  auto cell = [&](double x, double y, int zi) { return cell_at(x, y, zi, s); };
 
   // Observed floor: ground-ring points at a floor level.
   IndexCounter floor_points;

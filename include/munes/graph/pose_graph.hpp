@@ -20,6 +20,14 @@ namespace munes::graph {
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
+/// The share of each translation direction that a registration's normalised
+/// information `I` (the mean squared residual change for 1 m along it)
+/// constrains, against `floor`: near 1 where the clouds pin it, near 0 along
+/// a corridor. Factors weigh their translation by it.
+inline Eigen::Matrix3d constrained_share(const Eigen::Matrix3d& I, double floor) {
+  return I * (I + floor * Eigen::Matrix3d::Identity()).inverse();
+}
+
 /// How many factors of each kind the graph holds.
 struct FactorCounts {
   std::size_t relative = 0, prior = 0, on_floor = 0, altitude_difference = 0, altitude = 0;

@@ -57,6 +57,9 @@ struct PlaceOffset {
   /// and the best share at least `peak_exclusion_m` away from it: near
   /// `overlap` when the walls fit as well anywhere along a ridge.
   double overlap = 0, runner_up = 0;
+  /// The walls fit at one place: no translation `peak_exclusion_m` away fits
+  /// `max_runner_up` times as well or better (else a ridge, a corridor).
+  bool peaked(double max_runner_up) const { return runner_up <= max_runner_up * overlap; }
 };
 
 /// The translation that lays `query`'s walls turned by `yaw_rad` (the query's
