@@ -21,10 +21,15 @@ find_package(nlohmann_json REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(CLI11 CONFIG QUIET)
-# A bag's chunks may be bz2 or lz4 compressed (bag_codec.cpp).
+# A ROS1 bag's chunks may be bz2 or lz4 compressed, an MCAP file's lz4 or
+# zstd (bag_codec.cpp); MCAP's CRCs are zlib's crc32.
 find_package(BZip2 REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+# rosbag2's SQLite storage (.db3), read with SQLite itself.
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 
 include(cmake/RosBag.cmake)
 
@@ -55,7 +60,7 @@ target_include_directories(munes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_link_libraries(munes PUBLIC Eigen3::Eigen TBB::tbb yaml-cpp spdlog::spdlog
                       nlohmann_json::nlohmann_json PRIVATE embree Ceres::ceres nanoflann::nanoflann
-                      BZip2::BZip2 PkgConfig::LZ4)
+                      BZip2::BZip2 PkgConfig::LZ4 PkgConfig::ZSTD PkgConfig::SQLITE3 ZLIB::ZLIB)
 target_compile_options(munes PRIVATE -Wall -Wextra -Wno-unused-parameter)
 # The sanitizer build (make asan) keeps every check but one in the ICP's inner
 # loops: they enter a scope of fixed-size Eigen values per point and per

@@ -11,71 +11,25 @@
 #include "munes/io/bag.hpp"
 #include "munes/io/bag_file.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/small_recording.hpp"
 
 namespace fs = std::filesystem;
 using namespace munes;
 
 namespace {
 
-constexpr int kScans = 30;
-constexpr int kPressure = 150;
+using test::bytes_of;
+using test::expect_true_prefixes;
+using test::kPressure;
+using test::kScans;
+using test::make_scan;
+using test::Read;
+using test::read_all;
+using test::write_bytes;
 
-Scan make_scan(double stamp, int n) {
-  Scan s;
-  s.stamp = stamp;
-  for (int i = 0; i < n; ++i) {
-    PointXYZIRT p;
-    p.x = 0.5f * i;
-    p.y = -0.25f * i + static_cast<float>(stamp);
-    p.z = 1.0f;
-    p.ring = static_cast<std::uint16_t>(i % 16);
-    p.time = 1e-4f * i;
-    s.points.push_back(p);
-  }
-  return s;
-}
-
-// Scans of 2000 points (44 kB) at 10 Hz and pressure at 50 Hz, written as a
-// recorder would: several messages to a chunk.
 std::string write_bag(const fs::path& dir, const std::string& name,
                       io::BagCompression compression = io::BagCompression::None) {
-  const std::string path = (dir / name).string();
-  io::BagWriter w(path, compression);
-  for (int k = 0; k < kPressure; ++k) {
-    if (k % 5 == 0) w.write_scan("/velodyne_points", make_scan(100.0 + 0.02 * k, 2000));
-    w.write_pressure("/pressure", {100.0 + 0.02 * k, 101325.0 + k, 1.0});
-  }
-  w.close();
-  return path;
-}
-
-std::vector<std::uint8_t> bytes_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-void write_bytes(const std::string& path, const std::vector<std::uint8_t>& b) {
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), b.size());
-}
-
-struct Read {
-  std::vector<Scan> scans;
-  std::vector<PressureSample> pressure;
-  io::BagReadReport report;
-};
-Read read_all(const std::string& path) {
-  Read r;
-  r.report = io::read_bag(
-      path, {}, [&](const Scan& s) { r.scans.push_back(s); },
-      [&](const PressureSample& p) { r.pressure.push_back(p); });
-  return r;
-}
-
-// Every scan read is one that was written, in order, with its points.
-void expect_true_prefixes(const Read& r) {
-  for (std::size_t i = 1; i < r.scans.size(); ++i)
-    EXPECT_LT(r.scans[i - 1].stamp, r.scans[i].stamp);
-  for (std::size_t i = 1; i < r.pressure.size(); ++i)
-    EXPECT_LT(r.pressure[i - 1].stamp, r.pressure[i].stamp);
+  return test::write_small_recording((dir / name).string(), compression);
 }
 
 std::size_t find(const std::vector<std::uint8_t>& b, const std::string& what,
@@ -275,8 +229,8 @@ TEST(BagFile, OtherFilesAndVersionsAreRefusedByName) {
     }
   };
   expect_error("#ROSBAG V1.2\nsomething", "bag format V1.2 is not supported");
-  expect_error("hello\n", "is not a ROS bag");
-  expect_error("", "is not a ROS bag");
+  expect_error("hello\n", "is not a recording munes reads");
+  expect_error("", "is not a recording munes reads");
   expect_error("#ROSBAG V2.0\ngarbage and more garbage", "damaged beyond reading");
 }
 

@@ -92,8 +92,9 @@ TEST(CliTour, FixedOrderWithReturnAndSvg) {
       "stops.yaml", "stops: [\"5:20,9\", \"4:20,9\", \"3:15,9\", \"2:10,9\", \"1:8,9\"]\n");
   const auto svg = std::filesystem::temp_directory_path() / "munes_cli_plan_svg";
   std::filesystem::remove_all(svg);
-  const CliResult r = run_munes("tour --building tower5 --stops " + stops +
-                            " --order fixed --return --elevator E0=1 --json --svg " + svg.string());
+  const CliResult r =
+      run_munes("tour --building tower5 --stops " + stops +
+                " --order fixed --return --elevator E0=1 --json --svg " + svg.string());
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["order"], nlohmann::json({0, 1, 2, 3, 4, 0}));

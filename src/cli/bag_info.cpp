@@ -14,6 +14,11 @@ int run_bag_info(const BagInfoOptions& o) {
     j["format"] = "munes.bag_info/1";
     j["path"] = info.path;
     j["size_bytes"] = info.size_bytes;
+    j["storage"] = info.storage.format;
+    j["compression"] = info.storage.compression;
+    if (!info.storage.profile.empty()) j["profile"] = info.storage.profile;
+    if (!info.storage.library.empty()) j["library"] = info.storage.library;
+    if (!info.storage.ros_distro.empty()) j["ros_distro"] = info.storage.ros_distro;
     j["messages"] = info.messages;
     j["start_s"] = info.start;  // bag receive time of the first and last message
     j["end_s"] = info.end;
@@ -27,6 +32,12 @@ int run_bag_info(const BagInfoOptions& o) {
   }
   std::printf("path:        %s\n", info.path.c_str());
   std::printf("size:        %.1f MB\n", info.size_bytes / 1e6);
+  std::printf("storage:     %s%s%s\n", info.storage.format.c_str(),
+              info.storage.profile.empty() ? "" : ", profile ", info.storage.profile.c_str());
+  std::printf("compression: %s\n", info.storage.compression.c_str());
+  if (!info.storage.library.empty()) std::printf("written by:  %s\n", info.storage.library.c_str());
+  if (!info.storage.ros_distro.empty())
+    std::printf("ROS distro:  %s\n", info.storage.ros_distro.c_str());
   std::printf("duration:    %.2f s\n", info.duration());
   std::printf("start:       %.6f\n", info.start);
   std::printf("end:         %.6f\n", info.end);

@@ -39,6 +39,7 @@ struct SimulateOptions {
   std::vector<double> mount{0, 0, 0.75, 0, 0, 0};  ///< x y z [m] roll pitch yaw [deg]
   std::string map_out;              ///< also write a map folder built at the true poses
   std::vector<std::string> faults;  ///< sensor faults (sim/faults.hpp), as --fault gives them
+  std::string format = "ros1";      ///< ros1 (run.bag) | mcap (run.mcap and metadata.yaml)
   bool quiet = false;
 };
 int run_simulate(const SimulateOptions& o);

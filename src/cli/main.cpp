@@ -77,14 +77,14 @@ int main(int argc, char** argv) {
   bag->require_subcommand(1);
   BagInfoOptions bag_info;
   auto* info = bag->add_subcommand("info", "topics, types, counts, duration and rates");
-  info->add_option("file", bag_info.path, "bag file")->required();
+  info->add_option("file", bag_info.path, "ROS1 bag or MCAP file")->required();
   info->add_flag("--json", bag_info.json, "print JSON");
   info->callback([&] { code = run_bag_info(bag_info); });
 
   // munes simulate
   SimulateOptions sim;
-  auto* simulate =
-      app.add_subcommand("simulate", "simulate a recording (ROS1 bag) with ground truth");
+  auto* simulate = app.add_subcommand(
+      "simulate", "simulate a recording (ROS1 bag or ROS 2 MCAP) with ground truth");
   simulate->add_option("--scenario", sim.scenario, "stairs | elevator | same-floor | tour")
       ->capture_default_str();
   simulate->add_option("--route", sim.route, "YAML route (start and steps) instead of a scenario");
@@ -115,6 +115,10 @@ int main(int argc, char** argv) {
                        "baro-dropout:T0:T1, baro-stuck:T0:T1, baro-front:HPA_PER_H, "
                        "baro-clock-jump:T:STEP, scan-gap:T0:T1, lidar-fov:DEG, "
                        "scan-clock-jump:T:STEP");
+  simulate
+      ->add_option("--format", sim.format,
+                   "ros1 (run.bag) or mcap (ROS 2: run.mcap, zstd, and metadata.yaml)")
+      ->capture_default_str();
   simulate->add_flag("-q,--quiet", sim.quiet, "print nothing");
   simulate->callback([&] { code = run_simulate(sim); });
 
@@ -173,8 +177,8 @@ int main(int argc, char** argv) {
   auto* baro_cmd =
       app.add_subcommand("baro", "floors and stairs/elevator transitions from pressure");
   auto* baro_csv = baro_cmd->add_option("--csv", baro.csv, "pressure log in CSV");
-  auto* baro_bag =
-      baro_cmd->add_option("--bag", baro.bag, "ROS1 bag with sensor_msgs/FluidPressure");
+  auto* baro_bag = baro_cmd->add_option("--bag", baro.bag,
+                                        "ROS1 bag or MCAP file with sensor_msgs/FluidPressure");
   baro_csv->excludes(baro_bag);
   baro_cmd->add_option("--pressure-topic", baro.pressure_topic, "bag topic")->capture_default_str();
   baro_cmd
@@ -354,7 +358,9 @@ int main(int argc, char** argv) {
   // munes map
   MapOptions map = map_options(params);
   auto* map_cmd = app.add_subcommand("map", "the multifloor map of a bag (LiDAR and barometer)");
-  map_cmd->add_option("--bag", map.bag, "ROS1 bag with PointCloud2 scans and FluidPressure")
+  map_cmd
+      ->add_option("--bag", map.bag,
+                   "ROS1 bag or MCAP file with PointCloud2 scans and FluidPressure")
       ->required();
   map_cmd->add_option("--out", map.out, "output map folder")->required();
   map_cmd->add_option("--scan-topic", map.scan_topic, "PointCloud2 topic")->capture_default_str();
@@ -370,7 +376,8 @@ int main(int argc, char** argv) {
                     "search loops among all keyframes, not only those of the same floor");
   map_cmd->add_flag("--force", map.force, "write into an existing, non-empty folder");
   map_cmd->add_option("--out-bag", map.out_bag,
-                      "also write the result as a ROS1 bag for RViz (map, path, floor, objects)");
+                      "also write the result as a bag for RViz (map, path, floor, objects): ROS1, "
+                      "or MCAP (ROS 2) for a name ending in .mcap");
   map_cmd
       ->add_option("--start-floor", map.start_floor, "label of the floor the recording starts on")
       ->capture_default_str();
@@ -389,7 +396,8 @@ int main(int argc, char** argv) {
   // munes odometry
   OdometryOptions odom = odometry_options(params);
   auto* odom_cmd = app.add_subcommand("odometry", "LiDAR odometry of a bag to a TUM trajectory");
-  odom_cmd->add_option("--bag", odom.bag, "ROS1 bag with PointCloud2 scans")->required();
+  odom_cmd->add_option("--bag", odom.bag, "ROS1 bag or MCAP file with PointCloud2 scans")
+      ->required();
   odom_cmd->add_option("--out", odom.out, "output trajectory (TUM)")->required();
   odom_cmd->add_option("--scan-topic", odom.scan_topic, "PointCloud2 topic")->capture_default_str();
   odom_cmd->add_option("--keyframe-distance", odom.keyframe_distance, "[m]")->capture_default_str();

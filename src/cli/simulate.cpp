@@ -15,6 +15,7 @@
 #include "munes/io/bag.hpp"
 #include "munes/io/map_folder.hpp"
 #include "munes/io/output_folder.hpp"
+#include "munes/io/rosbag2_metadata.hpp"
 #include "munes/io/tum.hpp"
 #include "munes/sim/true_map.hpp"
 #include "progress.hpp"
@@ -67,8 +68,14 @@ SimulationSummary simulate_to_folder(const SimulateOptions& o) {
     else
       map_dir = map_folder.emplace(o.map_out).dir();
   }
+  if (o.format != "ros1" && o.format != "mcap")
+    throw InputError("--format " + o.format + ": ros1 or mcap");
+  const bool mcap = o.format == "mcap";
+  const std::string recording = mcap ? "run.mcap" : "run.bag";
   const auto t_start = std::chrono::steady_clock::now();
-  io::BagWriter bag(out.dir() + "/run.bag");
+  // MCAP as `ros2 bag record` writes it: zstd chunks, in a bag folder.
+  io::BagWriter bag(out.dir() + "/" + recording,
+                    mcap ? io::BagCompression::Zstd : io::BagCompression::None);
   sim::SimulationSink sink;
   const sim::Motion* motion = nullptr;
   std::optional<sim::TrueMapBuilder> map;
@@ -94,6 +101,7 @@ SimulationSummary simulate_to_folder(const SimulateOptions& o) {
   };
   const sim::SimulationResult r = sim::simulate(spec, cfg, sink);
   bag.close();
+  if (mcap) io::write_rosbag2_metadata(out.dir(), {recording});
   io::write_tum(out.dir() + "/groundtruth.tum", r.ground_truth);
   io::write_file_atomically(out.dir() + "/segments.json", sim::segments_json(spec, cfg, r));
   io::write_file_atomically(out.dir() + "/building.yaml", sim::building_to_yaml(spec));
@@ -137,8 +145,8 @@ void print_summary(const SimulateOptions& o, const SimulationSummary& s) {
     for (const std::string& f : o.faults) faults += (faults.empty() ? "" : ", ") + f;
     std::printf("sensor faults:    %s\n", faults.c_str());
   }
-  std::printf("output:           %s/{run.bag, groundtruth.tum, segments.json, building.yaml}\n",
-              o.out.c_str());
+  std::printf("output:           %s/{%s, groundtruth.tum, segments.json, building.yaml}\n",
+              o.out.c_str(), o.format == "mcap" ? "run.mcap, metadata.yaml" : "run.bag");
   std::printf("simulated in:     %.1f s\n", s.seconds);
 }
 

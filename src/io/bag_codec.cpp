@@ -2,6 +2,7 @@
 
 #include <bzlib.h>
 #include <lz4frame.h>
+#include <zstd.h>
 
 #include <algorithm>
 
@@ -62,6 +63,26 @@ Decompressed lz4(const std::uint8_t* data, std::size_t size, std::size_t expecte
   return out;
 }
 
+Decompressed zstd(const std::uint8_t* data, std::size_t size, std::size_t expected) {
+  Decompressed out;
+  ZSTD_DStream* ctx = ZSTD_createDStream();
+  if (ctx == nullptr) return {};
+  ZSTD_inBuffer in{data, size, 0};
+  std::size_t used = 0, hint = 1;
+  while (hint != 0 && used < expected) {
+    const std::size_t room = grow(out.bytes, used, expected);
+    ZSTD_outBuffer o{out.bytes.data() + used, room, 0};
+    const std::size_t in_before = in.pos;
+    hint = ZSTD_decompressStream(ctx, &o, &in);
+    used += o.pos;
+    if (ZSTD_isError(hint) || (o.pos == 0 && in.pos == in_before)) break;  // damaged or cut
+  }
+  ZSTD_freeDStream(ctx);
+  out.bytes.resize(used);
+  out.complete = !ZSTD_isError(hint) && used == expected;
+  return out;
+}
+
 }  // namespace
 
 Decompressed decompress_chunk(const std::string& compression, const std::uint8_t* data,
@@ -74,6 +95,7 @@ Decompressed decompress_chunk(const std::string& compression, const std::uint8_t
   }
   if (compression == "bz2") return bz2(data, size, expected);
   if (compression == "lz4") return lz4(data, size, expected);
+  if (compression == "zstd") return zstd(data, size, expected);
   return {};
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Decompression of a bag chunk (bz2 or lz4), bounded by the size its header
+// Decompression of a bag chunk (bz2, lz4 or zstd), bounded by the size its header
 // claims: damaged data yields what decoded before the damage, never more.
 #include <cstdint>
 #include <string>
@@ -12,8 +12,8 @@ struct Decompressed {
   bool complete = false;  ///< all `expected` bytes came out without an error
 };
 
-/// `compression` is the chunk header's: "none", "bz2" or "lz4" (roslz4
-/// writes the LZ4 frame format). An unknown name gives nothing.
+/// `compression` is the chunk header's: "none", "bz2", "lz4" (roslz4 and
+/// MCAP write the LZ4 frame format) or "zstd". An unknown name gives nothing.
 Decompressed decompress_chunk(const std::string& compression, const std::uint8_t* data,
                               std::size_t size, std::size_t expected);
 

@@ -18,7 +18,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "bag_codec.hpp"
+#include "chunked_reading.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/input_file.hpp"
 
@@ -37,7 +37,6 @@ constexpr std::uint64_t kMaxChunkBytes = 1ull << 30;
 // How far before an `op=` field a record may start when searching for the
 // next record after damage (the fields a writer puts before `op`).
 constexpr std::uint64_t kMaxFieldsBeforeOp = 512;
-constexpr std::uint32_t kNoChunk = 0xffffffffu;
 
 std::uint32_t u32(const std::uint8_t* p) {
   return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
@@ -239,10 +238,7 @@ struct BagFile::Impl {
   std::vector<MessageRef> refs;
   BagDamage damage;
   std::uint64_t seq = 0;
-  // Decompressed chunks recently read, most recent first, and those that
-  // would not decompress.
-  std::list<std::pair<std::uint32_t, std::vector<std::uint8_t>>> cache;
-  std::unordered_set<std::uint32_t> broken, damaged;
+  ChunkCache cache;
 
   void scan_file();
   void add_connection(const RecordHead& h, const ByteSource& s);
@@ -389,30 +385,20 @@ void BagFile::Impl::scan_file() {
 }
 
 const std::vector<std::uint8_t>* BagFile::Impl::chunk_bytes(std::uint32_t id) {
-  for (auto it = cache.begin(); it != cache.end(); ++it)
-    if (it->first == id) {
-      cache.splice(cache.begin(), cache, it);
-      return &cache.front().second;
-    }
-  if (broken.count(id)) return nullptr;
-  const Chunk& c = chunks[id];
-  Decompressed d;
-  std::vector<std::uint8_t> stored;
-  if (c.size <= kMaxChunkBytes && c.stored <= kMaxChunkBytes) {
-    stored.resize(c.stored);
-    if (src->read(c.data_pos, stored.size(), stored.data()))
-      d = decompress_chunk(c.compression, stored.data(), stored.size(), c.size);
-  }
-  // What decoded before damage is still read; the chunk counts as damaged.
-  if (!d.complete && damaged.insert(id).second) ++damage.skipped_chunks;
-  if (d.bytes.empty()) {
-    broken.insert(id);
-    return nullptr;
-  }
-  constexpr std::size_t kCachedChunks = 4;
-  if (cache.size() >= kCachedChunks) cache.pop_back();
-  cache.emplace_front(id, std::move(d.bytes));
-  return &cache.front().second;
+  return cache.get(
+      id,
+      [&] {
+        const Chunk& c = chunks[id];
+        Decompressed d;
+        std::vector<std::uint8_t> stored;
+        if (c.size <= kMaxChunkBytes && c.stored <= kMaxChunkBytes) {
+          stored.resize(c.stored);
+          if (src->read(c.data_pos, stored.size(), stored.data()))
+            d = decompress_chunk(c.compression, stored.data(), stored.size(), c.size);
+        }
+        return d;  // what decoded before damage is still read
+      },
+      damage);
 }
 
 // Where a chunk's index is missing, or does not fit the chunk, its records
@@ -488,17 +474,6 @@ std::unique_ptr<ByteSource> memory_source(std::vector<std::uint8_t> bytes) {
   return std::make_unique<MemorySource>(std::move(bytes));
 }
 
-std::string BagDamage::summary() const {
-  if (!any()) return {};
-  std::string s = "damaged bag:";
-  if (skipped_records) s += " skipped " + std::to_string(skipped_records) + " damaged records";
-  if (skipped_chunks)
-    s += ", " + std::to_string(skipped_chunks) + " chunks that do not decompress wholly";
-  if (skipped_bytes) s += " (" + std::to_string(skipped_bytes) + " bytes)";
-  if (truncated) s += ", the file ends inside a record (cut short?)";
-  return s;
-}
-
 BagFile::BagFile(std::unique_ptr<ByteSource> source, std::string name)
     : impl_(std::make_unique<Impl>()) {
   impl_->src = std::move(source);
@@ -522,6 +497,12 @@ BagFile::~BagFile() = default;
 
 const std::vector<BagConnection>& BagFile::connections() const { return impl_->connections; }
 const BagDamage& BagFile::damage() const { return impl_->damage; }
+
+StorageInfo BagFile::storage() const {
+  std::vector<std::string> kinds;
+  for (const Chunk& c : impl_->chunks) kinds.push_back(c.compression);
+  return {"ros1", compression_names(std::move(kinds)), "", "", ""};
+}
 std::uint64_t BagFile::message_count() const { return impl_->refs.size(); }
 
 BagFile::TopicCount BagFile::count(std::uint32_t connection_id) const {
@@ -543,45 +524,29 @@ void BagFile::read(const std::function<bool(const BagConnection&)>& want,
   };
   std::vector<bool> wanted(m.connections.size());
   for (std::size_t i = 0; i < wanted.size(); ++i) wanted[i] = want(m.connections[i]);
-  std::priority_queue<MessageRef, std::vector<MessageRef>, decltype(later)> queue(later);
-  for (const MessageRef& r : m.refs)
-    if (wanted[m.by_id.at(r.conn)]) queue.push(r);
-  // A chunk whose index turned out wrong is read record by record; what
-  // its index promised is then ignored, and what was already handed over
-  // is not handed over again.
-  std::unordered_set<std::uint32_t> rescanned;
-  std::unordered_map<std::uint32_t, std::unordered_set<std::uint64_t>> given;
+  const auto wants = [&](const MessageRef& r) {
+    return m.by_id.count(r.conn) && wanted[m.by_id.at(r.conn)];
+  };
   RecordHead h;
   std::vector<std::uint8_t> data;
-  while (!queue.empty()) {
-    const MessageRef ref = queue.top();
-    queue.pop();
-    if (ref.from_index && rescanned.count(ref.chunk)) continue;
-    if (ref.chunk != kNoChunk && given[ref.chunk].count(ref.pos)) continue;
-    if (m.message_at(ref, h, data)) {
-      double t = ref.time_s;
-      field_time(h.fields, "time", t);
-      if (ref.chunk != kNoChunk) given[ref.chunk].insert(ref.pos);
-      const BagMessage msg{t, &m.connections[m.by_id.at(ref.conn)], data.data(), data.size()};
-      on_message(msg);
-      continue;
-    }
-    const auto* bytes = ref.from_index ? m.chunk_bytes(ref.chunk) : nullptr;
-    if (bytes == nullptr) {
-      ++m.damage.skipped_records;
-      continue;
-    }
-    rescanned.insert(ref.chunk);
-    ++m.damage.unindexed_chunks;
-    std::vector<MessageRef> found;
-    const SpanSource s(bytes->data(), bytes->size());
-    m.scan_records(s, 0, bytes->size(), ref.chunk, found);
-    for (MessageRef& r : found)
-      if (m.by_id.count(r.conn) && wanted[m.by_id.at(r.conn)]) {
-        r.seq = m.seq++;
-        queue.push(r);
-      }
-  }
+  read_in_order<MessageRef>(
+      m.refs, later, wants,
+      [&](const MessageRef& ref) {
+        if (!m.message_at(ref, h, data)) return false;
+        double t = ref.time_s;
+        field_time(h.fields, "time", t);
+        on_message({t, &m.connections[m.by_id.at(ref.conn)], data.data(), data.size()});
+        return true;
+      },
+      [&](std::uint32_t chunk) -> std::optional<std::vector<MessageRef>> {
+        const auto* bytes = m.chunk_bytes(chunk);
+        if (bytes == nullptr) return std::nullopt;
+        std::vector<MessageRef> found;
+        const SpanSource s(bytes->data(), bytes->size());
+        m.scan_records(s, 0, bytes->size(), chunk, found);
+        return found;
+      },
+      m.seq, m.damage);
 }
 
 }  // namespace munes::io

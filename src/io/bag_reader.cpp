@@ -1,33 +1,42 @@
-// Reading a ROS1 bag's scans and pressure through our checked reader of
-// the bag format (bag_file.hpp); rosbag_storage only writes.
+// Reading a recording's scans and pressure through our checked readers
+// (recording.hpp: ROS1 bags, MCAP); rosbag_storage only writes.
 #include <filesystem>
 #include <map>
 
 #include "munes/io/bag.hpp"
-#include "munes/io/bag_file.hpp"
 #include "munes/io/point_cloud2.hpp"
+#include "munes/io/recording.hpp"
 
 namespace munes::io {
 namespace {
 
-BagFile open_bag(const std::string& path) {
-  return BagFile(open_file_source(path), "bag '" + path + "'");
+bool decodable(const BagConnection& c) {
+  return c.encoding_name == "ros1" || c.encoding_name == "cdr";
 }
 
 }  // namespace
 
 BagInfo read_bag_info(const std::string& path) {
-  BagFile bag = open_bag(path);
+  const std::unique_ptr<RecordingFile> recording = open_recording(path);
+  RecordingFile& bag = *recording;
   BagInfo info;
   info.path = path;
-  info.size_bytes = std::filesystem::file_size(path);  // a regular file: open_bag checked
+  info.storage = bag.storage();
+  // A bag folder's size is its files'.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    for (const auto& e : std::filesystem::directory_iterator(path, ec))
+      if (e.is_regular_file(ec)) info.size_bytes += e.file_size(ec);
+  } else {
+    info.size_bytes = std::filesystem::file_size(path, ec);
+  }
   std::map<std::string, BagTopicInfo> topics;
   bool first = true;
   for (const BagConnection& c : bag.connections()) {
     BagTopicInfo& t = topics[c.topic];
     t.topic = c.topic;
     if (t.type.empty()) t.type = c.type;
-    const BagFile::TopicCount n = bag.count(c.id);
+    const RecordingFile::TopicCount n = bag.count(c.id);
     if (n.count == 0) continue;
     t.first_stamp = t.count ? std::min(t.first_stamp, n.first_s) : n.first_s;
     t.last_stamp = t.count ? std::max(t.last_stamp, n.last_s) : n.last_s;
@@ -45,7 +54,8 @@ BagInfo read_bag_info(const std::string& path) {
 BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
                        const std::function<void(const Scan&)>& on_scan,
                        const std::function<void(const PressureSample&)>& on_pressure) {
-  BagFile bag = open_bag(path);
+  const std::unique_ptr<RecordingFile> recording = open_recording(path);
+  RecordingFile& bag = *recording;
   BagReadReport report;
   bool warned_ring = false, warned_time = false;
   Scan scan;
@@ -61,11 +71,18 @@ BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
   };
   bag.read(want, [&](const BagMessage& m) {
     std::string why;
-    if (m.connection->topic == options.scan_topic && on_scan) {
+    const BagConnection& c = *m.connection;
+    if (!decodable(c))
+      return skip(m.time_s, "message encoding '" + c.encoding_name + "', not ros1 or cdr");
+    const std::string type = ros1_type_name(c.type);
+    if (c.topic == options.scan_topic && on_scan) {
       PointCloud2View view;
-      if (m.connection->type != "sensor_msgs/PointCloud2")
-        return skip(m.time_s, "type " + m.connection->type + ", not sensor_msgs/PointCloud2");
-      if (!parse_point_cloud2(m.data, m.size, view, why)) return skip(m.time_s, why);
+      if (type != "sensor_msgs/PointCloud2")
+        return skip(m.time_s, "type " + c.type + ", not sensor_msgs/PointCloud2");
+      if (!parse_point_cloud2(m.data, m.size, view, why, c.encoding)) return skip(m.time_s, why);
+      // The header's stamp times the scan; a driver that leaves it unset
+      // gets the recorder's.
+      if (view.stamp == 0) view.stamp = m.time_s;
       const PointCloud2Decode decoded = decode_point_cloud2(view, scan);
       if (!decoded.ok) return skip(m.time_s, decoded.reason);
       if (decoded.missing_ring && !warned_ring) {
@@ -84,9 +101,10 @@ BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
       on_scan(scan);
     } else if (on_pressure) {
       PressureSample s;
-      if (m.connection->type != "sensor_msgs/FluidPressure")
-        return skip(m.time_s, "type " + m.connection->type + ", not sensor_msgs/FluidPressure");
-      if (!parse_fluid_pressure(m.data, m.size, s, why)) return skip(m.time_s, why);
+      if (type != "sensor_msgs/FluidPressure")
+        return skip(m.time_s, "type " + c.type + ", not sensor_msgs/FluidPressure");
+      if (!parse_fluid_pressure(m.data, m.size, s, why, c.encoding)) return skip(m.time_s, why);
+      if (s.stamp == 0) s.stamp = m.time_s;
       ++report.pressure_samples;
       on_pressure(s);
     }

@@ -5,6 +5,9 @@
 #include <limits>
 #include <optional>
 
+#include "munes/io/cdr.hpp"
+#include "wire_reader.hpp"
+
 namespace munes::io {
 namespace {
 
@@ -89,30 +92,10 @@ bool rows_fit(const PointCloud2View& msg) {
   return span <= msg.size;
 }
 
-// Little-endian reads over a buffer; any read past its end fails the whole parse.
-class WireReader {
+// ROS1's wire format: little-endian, and std_msgs/Header with a seq.
+class Ros1Reader : public WireReader {
  public:
-  WireReader(const std::uint8_t* p, std::size_t n) : p_(p), n_(n) {}
-  template <typename T>
-  bool get(T& v) {
-    if (n_ - at_ < sizeof(T) || at_ > n_) return false;
-    std::memcpy(&v, p_ + at_, sizeof(T));
-    at_ += sizeof(T);
-    return true;
-  }
-  bool bytes(std::uint32_t len, const std::uint8_t** where) {
-    if (len > n_ - at_) return false;
-    *where = p_ + at_;
-    at_ += len;
-    return true;
-  }
-  bool text(std::string& s) {
-    std::uint32_t len = 0;
-    const std::uint8_t* where = nullptr;
-    if (!get(len) || !bytes(len, &where)) return false;
-    s.assign(reinterpret_cast<const char*>(where), len);
-    return true;
-  }
+  using WireReader::WireReader;
   // std_msgs/Header: seq, stamp (sec, nsec), frame_id.
   bool header(double& stamp, std::string& frame) {
     std::uint32_t seq = 0, sec = 0, nsec = 0;
@@ -120,21 +103,18 @@ class WireReader {
     stamp = sec + nsec * 1e-9;
     return true;
   }
-  std::size_t left() const { return n_ - at_; }
-
- private:
-  const std::uint8_t* p_;
-  std::size_t n_, at_ = 0;
 };
 
 }  // namespace
 
-bool parse_point_cloud2(const std::uint8_t* bytes, std::size_t size, PointCloud2View& out,
-                        std::string& reason) {
-  WireReader r(bytes, size);
+namespace {
+
+// One parse for both wire formats: the ROS1 reader and CdrReader have the
+// same calls (CDR aligns each field, its header has no seq).
+template <typename Reader>
+bool parse_cloud(Reader& r, PointCloud2View& out) {
   std::uint32_t fields = 0, data_size = 0;
   std::uint8_t bigendian = 0, dense = 0;
-  reason = "a damaged PointCloud2 message (its lengths run past its end)";
   if (!r.header(out.stamp, out.frame_id) || !r.get(out.height) || !r.get(out.width) ||
       !r.get(fields))
     return false;
@@ -151,19 +131,50 @@ bool parse_point_cloud2(const std::uint8_t* bytes, std::size_t size, PointCloud2
     return false;
   out.is_bigendian = bigendian != 0;
   out.size = data_size;
-  reason.clear();
   return true;
 }
 
-bool parse_fluid_pressure(const std::uint8_t* bytes, std::size_t size, PressureSample& out,
-                          std::string& reason) {
-  WireReader r(bytes, size);
+template <typename Reader>
+bool parse_pressure(Reader& r, PressureSample& out) {
   std::string frame;
-  if (!r.header(out.stamp, frame) || !r.get(out.pressure_pa) || !r.get(out.variance)) {
-    reason = "a damaged FluidPressure message (shorter than its fields)";
-    return false;
+  return r.header(out.stamp, frame) && r.get(out.pressure_pa) && r.get(out.variance);
+}
+
+}  // namespace
+
+std::vector<PointFieldView> written_fields(const char* last_name, std::uint8_t last_datatype) {
+  constexpr std::uint8_t kFloat32 = 7, kUint16 = 4;
+  return {{"x", 0, kFloat32, 1},    {"y", 4, kFloat32, 1},
+          {"z", 8, kFloat32, 1},    {"intensity", 12, kFloat32, 1},
+          {"ring", 16, kUint16, 1}, {last_name, 18, last_datatype, 1}};
+}
+
+bool parse_point_cloud2(const std::uint8_t* bytes, std::size_t size, PointCloud2View& out,
+                        std::string& reason, MessageEncoding encoding) {
+  bool ok = false;
+  if (encoding == MessageEncoding::kCdr) {
+    CdrReader r(bytes, size);
+    ok = r.ok() && parse_cloud(r, out);
+  } else {
+    Ros1Reader r(bytes, size);
+    ok = parse_cloud(r, out);
   }
-  return true;
+  reason = ok ? "" : "a damaged PointCloud2 message (its lengths run past its end)";
+  return ok;
+}
+
+bool parse_fluid_pressure(const std::uint8_t* bytes, std::size_t size, PressureSample& out,
+                          std::string& reason, MessageEncoding encoding) {
+  bool ok = false;
+  if (encoding == MessageEncoding::kCdr) {
+    CdrReader r(bytes, size);
+    ok = r.ok() && parse_pressure(r, out);
+  } else {
+    Ros1Reader r(bytes, size);
+    ok = parse_pressure(r, out);
+  }
+  reason = ok ? "" : "a damaged FluidPressure message (shorter than its fields)";
+  return ok;
 }
 
 namespace {

@@ -11,6 +11,7 @@
 
 #include "munes/core/types.hpp"
 #include "munes/io/map_folder.hpp"
+#include "munes/io/recording.hpp"
 
 namespace munes::io {
 
@@ -32,13 +33,15 @@ struct BagInfo {
   double start = 0;
   double end = 0;
   std::vector<BagTopicInfo> topics;
+  StorageInfo storage;
   std::string damage;  ///< what was damaged and skipped, empty for a sound bag
   double duration() const { return end - start; }
 };
 
-/// Topics, types, counts and time span, like `rosbag info`. Throws InputError
-/// for a missing or unreadable file or one that is not a ROS bag 2.0; a
-/// damaged or cut bag gives what is readable and says what was not.
+/// Topics, types, counts and time span, like `rosbag info`, of a ROS1 bag or
+/// an MCAP file. Throws InputError for a missing or unreadable file or one
+/// that is neither; a damaged or cut file gives what is readable and says
+/// what was not.
 BagInfo read_bag_info(const std::string& path);
 
 /// A solid shown in RViz: a box or an upright cylinder, with a label.
@@ -52,12 +55,15 @@ struct Marker {
   float r = 1, g = 1, b = 1, a = 0.5f;
 };
 
-/// How a writer compresses its chunks (rosbag record's --bz2 and --lz4).
-enum class BagCompression { None, Bz2, Lz4 };
+/// How a writer compresses its chunks (rosbag record's --bz2 and --lz4;
+/// MCAP's lz4 and zstd). Bz2 is ROS1's only, Zstd MCAP's only.
+enum class BagCompression { None, Bz2, Lz4, Zstd };
 
 /// Writes a bag atomically: messages go to `<path>.part`, renamed to `path`
 /// by close(). A writer destroyed without close() removes the partial file,
-/// so a failed run never leaves a bag that looks whole.
+/// so a failed run never leaves a bag that looks whole. A path ending in
+/// `.mcap` is written as MCAP with ROS 2 (CDR) messages, profile `ros2`,
+/// for ros2 bag, RViz2 and Foxglove; any other as a ROS1 bag.
 class BagWriter {
  public:
   explicit BagWriter(const std::string& path, BagCompression compression = BagCompression::None);
@@ -75,8 +81,7 @@ class BagWriter {
   void write_pressure(const std::string& topic, const PressureSample& sample,
                       const std::string& frame_id = "barometer");
   /// The same received at `receive_stamp` (see write_scan).
-  void write_pressure(const std::string& topic, const PressureSample& sample,
-                      double receive_stamp);
+  void write_pressure(const std::string& topic, const PressureSample& sample, double receive_stamp);
   /// nav_msgs/Path of the given poses (frame `map`), stamped `stamp`.
   /// `latched`: the connection is marked latched, as a latched publisher's
   /// is, so `rosbag play` hands it to subscribers that join late (RViz).
@@ -117,7 +122,9 @@ struct BagReadReport {
   std::vector<std::string> warnings;
 };
 
-/// Streams scans and pressure samples in bag time order. A PointCloud2 needs
+/// Streams scans and pressure samples in the recorder's time order, from a
+/// ROS1 bag or an MCAP file (ROS1 or CDR messages); a scan or sample is
+/// stamped by its header (the recorder's time where that is unset). A PointCloud2 needs
 /// float x y z; intensity, ring and time are taken when present (any numeric
 /// type; `t`, `timestamp` or `time_stamp` are accepted for time, `channel`
 /// for ring) and flagged absent in Scan otherwise. Null callbacks skip that

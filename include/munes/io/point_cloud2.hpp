@@ -3,6 +3,7 @@
 // over a view of the message, so the decoding (every length checked against
 // the message's real size) is plain C++20 and can be tested and fuzzed alone.
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -34,16 +35,44 @@ struct PointCloud2Decode {
   std::string time_unusable;  ///< why a time field there was not used, else empty
 };
 
-/// Parses a serialised sensor_msgs/PointCloud2 (ROS1 wire format, as a bag
-/// stores it) into a view pointing into `bytes`, every length checked
-/// against `size`: a damaged message is refused with a reason, never read
-/// past its end (rosbag's own deserialiser crashed on such bytes).
+/// The clouds munes writes, in the Velodyne driver's layout: x y z
+/// intensity (float32), ring (uint16), then one 4-byte field (a scan's
+/// float32 `time`, a map's int32 `floor`), unorganised, little-endian.
+inline constexpr std::uint32_t kWrittenPointStep = 22;
+std::vector<PointFieldView> written_fields(const char* last_name, std::uint8_t last_datatype);
+
+/// The points in that layout; `last` is the fourth field's member.
+template <typename Point, typename Last>
+std::vector<std::uint8_t> pack_points(const std::vector<Point>& points, Last Point::*last) {
+  static_assert(sizeof(Last) == 4);
+  std::vector<std::uint8_t> out(points.size() * kWrittenPointStep);
+  std::uint8_t* o = out.data();
+  for (const Point& p : points) {
+    std::memcpy(o + 0, &p.x, 4);
+    std::memcpy(o + 4, &p.y, 4);
+    std::memcpy(o + 8, &p.z, 4);
+    std::memcpy(o + 12, &p.intensity, 4);
+    std::memcpy(o + 16, &p.ring, 2);
+    std::memcpy(o + 18, &(p.*last), 4);
+    o += kWrittenPointStep;
+  }
+  return out;
+}
+
+/// How a message's bytes are serialised: ROS1's wire format (a ROS1 bag)
+/// or CDR (ROS 2: MCAP's `cdr` message encoding, rosbag2's SQLite files).
+enum class MessageEncoding { kRos1, kCdr };
+
+/// Parses a serialised sensor_msgs/PointCloud2 into a view pointing into
+/// `bytes`, every length checked against `size`: a damaged message is
+/// refused with a reason, never read past its end (rosbag's own deserialiser
+/// crashed on such bytes). CDR's trailing padding is tolerated.
 bool parse_point_cloud2(const std::uint8_t* bytes, std::size_t size, PointCloud2View& out,
-                        std::string& reason);
+                        std::string& reason, MessageEncoding encoding = MessageEncoding::kRos1);
 
 /// The same for a serialised sensor_msgs/FluidPressure.
 bool parse_fluid_pressure(const std::uint8_t* bytes, std::size_t size, PressureSample& out,
-                          std::string& reason);
+                          std::string& reason, MessageEncoding encoding = MessageEncoding::kRos1);
 
 /// Fills `scan` from the view. x y z must be there; intensity (or
 /// reflectivity), ring (or channel) and time (t, timestamp, time_stamp) are

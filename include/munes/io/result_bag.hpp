@@ -1,6 +1,7 @@
 #pragma once
-// A map folder as a ROS1 bag to replay in RViz beside the recording: every
-// message in frame `map`, stamped in the recording's time.
+// A map folder as a bag to replay in RViz beside the recording (a ROS1 bag,
+// or MCAP of ROS 2 messages for RViz2 and Foxglove when the name ends in
+// `.mcap`): every message in frame `map`, stamped in the recording's time.
 //
 //   /munes/map          sensor_msgs/PointCloud2, latched: the map (x y z intensity ring floor)
 //   /munes/path         nav_msgs/Path, latched: the optimised trajectory, every scan

@@ -18,9 +18,12 @@
 #include <map>
 #include <optional>
 
+#include "../ros2_messages.hpp"
 #include "munes/core/error.hpp"
+#include "munes/core/version.hpp"
 #include "munes/io/atomic_file.hpp"
 #include "munes/io/input_file.hpp"
+#include "munes/io/mcap_writer.hpp"
 #include "munes/io/point_cloud2.hpp"
 
 namespace munes::io {
@@ -44,10 +47,51 @@ ros::Time to_ros(double stamp) {
 
 // ------------------------------------------------------------------ writer
 
+namespace {
+
+bool is_mcap_path(const std::string& path) {
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".mcap") == 0;
+}
+
+std::uint64_t to_ns(double stamp) {
+  return stamp > 0 && std::isfinite(stamp) ? static_cast<std::uint64_t>(std::llround(stamp * 1e9))
+                                           : 0;
+}
+
+// What `ros2 bag record` stores of a publisher's QoS: reliable, and
+// transient-local for a latched topic, so RViz2 joining late gets it.
+std::string offered_qos(bool latched) {
+  const char* forever = "\n    sec: 2147483647\n    nsec: 4294967295";
+  return std::string("- history: 3\n  depth: 0\n  reliability: 1\n  durability: ") +
+         (latched ? "1" : "2") + "\n  deadline:" + forever + "\n  lifespan:" + forever +
+         "\n  liveliness: 1\n  liveliness_lease_duration:" + forever +
+         "\n  avoid_ros_namespace_conventions: false";
+}
+
+// ROS 2 messages into an MCAP file, one channel per topic.
+struct Ros2Output {
+  McapWriter mcap;
+  Ros2Output(const std::string& path, BagCompression compression)
+      : mcap(path, {compression == BagCompression::Lz4    ? McapCompression::kLz4
+                    : compression == BagCompression::None ? McapCompression::kNone
+                                                          : McapCompression::kZstd,
+                    4u << 20, "ros2", std::string("munes ") + kVersion}) {}
+  void write(const std::string& topic, const ros2::MessageType& type, double stamp,
+             const std::vector<std::uint8_t>& data, bool latched = false) {
+    const std::uint16_t schema = mcap.add_schema(type.name, "ros2msg", type.definition);
+    const std::uint16_t channel =
+        mcap.add_channel(topic, schema, "cdr", {{"offered_qos_profiles", offered_qos(latched)}});
+    mcap.write(channel, to_ns(stamp), to_ns(stamp), data);
+  }
+};
+
+}  // namespace
+
 struct BagWriter::Impl {
   std::string path;
   std::string part;
   rosbag::Bag bag;
+  std::unique_ptr<Ros2Output> ros2;  ///< set when writing MCAP
   bool open = false;
   std::uint32_t scan_seq = 0;
   std::uint32_t pressure_seq = 0;
@@ -57,6 +101,14 @@ BagWriter::BagWriter(const std::string& path, BagCompression compression)
     : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
   impl_->part = path + ".part";
+  if (is_mcap_path(path)) {
+    if (compression == BagCompression::Bz2)
+      throw InputError("bag '" + path + "': MCAP has no bz2 compression (lz4 or zstd)");
+    impl_->ros2 = std::make_unique<Ros2Output>(path, compression);
+    return;
+  }
+  if (compression == BagCompression::Zstd)
+    throw InputError("bag '" + path + "': a ROS1 bag has no zstd compression (bz2 or lz4)");
   check_output_file(path, {}, "bag");
   try {
     impl_->bag.open(impl_->part, rosbag::bagmode::Write);
@@ -108,46 +160,29 @@ geometry_msgs::Pose to_pose(const StampedPose& p) {
   return out;
 }
 
-sensor_msgs::PointField point_field(const char* name, std::uint32_t offset, std::uint8_t type) {
-  sensor_msgs::PointField f;
-  f.name = name;
-  f.offset = offset;
-  f.datatype = type;
-  f.count = 1;
-  return f;
-}
-
-// An unorganised cloud of n points, x y z intensity (float32) ring (uint16)
-// and one more 4-byte field: point_step 22, data sized, to be filled.
+// An unorganised cloud in the layout munes writes (point_cloud2.hpp).
 sensor_msgs::PointCloud2 cloud_message(double stamp, const std::string& frame, std::size_t n,
-                                       const char* last_field, std::uint8_t last_type) {
+                                       const char* last_field, std::uint8_t last_type,
+                                       std::vector<std::uint8_t> data) {
   sensor_msgs::PointCloud2 msg;
   msg.header.stamp = to_ros(stamp);
   msg.header.frame_id = frame;
   msg.height = 1;
   msg.width = static_cast<std::uint32_t>(n);
-  using F = sensor_msgs::PointField;
-  msg.fields = {point_field("x", 0, F::FLOAT32),    point_field("y", 4, F::FLOAT32),
-                point_field("z", 8, F::FLOAT32),    point_field("intensity", 12, F::FLOAT32),
-                point_field("ring", 16, F::UINT16), point_field(last_field, 18, last_type)};
+  for (const PointFieldView& v : written_fields(last_field, last_type)) {
+    sensor_msgs::PointField f;
+    f.name = v.name;
+    f.offset = v.offset;
+    f.datatype = v.datatype;
+    f.count = v.count;
+    msg.fields.push_back(f);
+  }
   msg.is_bigendian = false;
-  msg.point_step = 22;
+  msg.point_step = kWrittenPointStep;
   msg.row_step = msg.point_step * msg.width;
   msg.is_dense = true;
-  msg.data.resize(static_cast<std::size_t>(msg.row_step));
+  msg.data = std::move(data);
   return msg;
-}
-
-// One point in cloud_message's layout.
-template <typename Point, typename Last>
-std::uint8_t* put_point(std::uint8_t* out, const Point& p, const Last& last) {
-  std::memcpy(out + 0, &p.x, 4);
-  std::memcpy(out + 4, &p.y, 4);
-  std::memcpy(out + 8, &p.z, 4);
-  std::memcpy(out + 12, &p.intensity, 4);
-  std::memcpy(out + 16, &p.ring, 2);
-  std::memcpy(out + 18, &last, 4);
-  return out + 22;
 }
 
 }  // namespace
@@ -157,11 +192,16 @@ void BagWriter::write_scan(const std::string& topic, const Scan& scan) {
 }
 
 void BagWriter::write_scan(const std::string& topic, const Scan& scan, double receive_stamp) {
-  sensor_msgs::PointCloud2 msg = cloud_message(scan.stamp, scan.frame_id, scan.points.size(),
-                                               "time", sensor_msgs::PointField::FLOAT32);
+  if (impl_->ros2)
+    return impl_->ros2->write(topic, ros2::point_cloud2_type(), receive_stamp,
+                              ros2::point_cloud2(scan.stamp, scan.frame_id,
+                                                 static_cast<std::uint32_t>(scan.points.size()),
+                                                 written_fields("time", 7),
+                                                 pack_points(scan.points, &PointXYZIRT::time)));
+  sensor_msgs::PointCloud2 msg =
+      cloud_message(scan.stamp, scan.frame_id, scan.points.size(), "time",
+                    sensor_msgs::PointField::FLOAT32, pack_points(scan.points, &PointXYZIRT::time));
   msg.header.seq = impl_->scan_seq++;
-  std::uint8_t* out = msg.data.data();
-  for (const PointXYZIRT& p : scan.points) out = put_point(out, p, p.time);
   impl_->bag.write(topic, to_ros(receive_stamp), msg);
 }
 
@@ -180,12 +220,18 @@ sensor_msgs::FluidPressure pressure_message(const PressureSample& sample, const 
 
 void BagWriter::write_pressure(const std::string& topic, const PressureSample& sample,
                                const std::string& frame_id) {
+  if (impl_->ros2)
+    return impl_->ros2->write(topic, ros2::fluid_pressure_type(), sample.stamp,
+                              ros2::fluid_pressure(sample, frame_id));
   const auto msg = pressure_message(sample, frame_id, impl_->pressure_seq++);
   impl_->bag.write(topic, msg.header.stamp, msg);
 }
 
 void BagWriter::write_pressure(const std::string& topic, const PressureSample& sample,
                                double receive_stamp) {
+  if (impl_->ros2)
+    return impl_->ros2->write(topic, ros2::fluid_pressure_type(), receive_stamp,
+                              ros2::fluid_pressure(sample, "barometer"));
   const auto msg = pressure_message(sample, "barometer", impl_->pressure_seq++);
   impl_->bag.write(topic, to_ros(receive_stamp), msg);
 }
@@ -201,14 +247,22 @@ static void write_message(rosbag::Bag& bag, const std::string& topic, const ros:
 
 void BagWriter::write_map_cloud(const std::string& topic, double stamp,
                                 const std::vector<MapPoint>& points, bool latched) {
+  if (impl_->ros2)
+    return impl_->ros2->write(
+        topic, ros2::point_cloud2_type(), stamp,
+        ros2::point_cloud2(stamp, "map", static_cast<std::uint32_t>(points.size()),
+                           written_fields("floor", 5), pack_points(points, &MapPoint::floor)),
+        latched);
   sensor_msgs::PointCloud2 msg =
-      cloud_message(stamp, "map", points.size(), "floor", sensor_msgs::PointField::INT32);
-  std::uint8_t* out = msg.data.data();
-  for (const MapPoint& p : points) out = put_point(out, p, p.floor);
+      cloud_message(stamp, "map", points.size(), "floor", sensor_msgs::PointField::INT32,
+                    pack_points(points, &MapPoint::floor));
   write_message(impl_->bag, topic, msg.header.stamp, msg, latched);
 }
 
 void BagWriter::write_pose(const std::string& topic, const StampedPose& pose) {
+  if (impl_->ros2)
+    return impl_->ros2->write(topic, ros2::pose_stamped_type(), pose.stamp,
+                              ros2::pose_stamped(pose, "map"));
   geometry_msgs::PoseStamped msg;
   msg.header.stamp = to_ros(pose.stamp);
   msg.header.frame_id = "map";
@@ -217,6 +271,7 @@ void BagWriter::write_pose(const std::string& topic, const StampedPose& pose) {
 }
 
 void BagWriter::write_int(const std::string& topic, double stamp, int value) {
+  if (impl_->ros2) return impl_->ros2->write(topic, ros2::int32_type(), stamp, ros2::int32(value));
   std_msgs::Int32 msg;
   msg.data = value;
   impl_->bag.write(topic, to_ros(stamp), msg);
@@ -224,6 +279,8 @@ void BagWriter::write_int(const std::string& topic, double stamp, int value) {
 
 void BagWriter::write_text(const std::string& topic, double stamp, const std::string& text,
                            bool latched) {
+  if (impl_->ros2)
+    return impl_->ros2->write(topic, ros2::string_type(), stamp, ros2::string(text), latched);
   std_msgs::String msg;
   msg.data = text;
   write_message(impl_->bag, topic, to_ros(stamp), msg, latched);
@@ -231,6 +288,9 @@ void BagWriter::write_text(const std::string& topic, double stamp, const std::st
 
 void BagWriter::write_markers(const std::string& topic, double stamp,
                               const std::vector<Marker>& markers, bool latched) {
+  if (impl_->ros2)
+    return impl_->ros2->write(topic, ros2::marker_array_type(), stamp,
+                              ros2::marker_array(stamp, markers, "map"), latched);
   visualization_msgs::MarkerArray msg;
   for (const Marker& m : markers) {
     visualization_msgs::Marker v;
@@ -259,6 +319,9 @@ void BagWriter::write_markers(const std::string& topic, double stamp,
 
 void BagWriter::write_path(const std::string& topic, double stamp,
                            const std::vector<StampedPose>& poses, bool latched) {
+  if (impl_->ros2)
+    return impl_->ros2->write(topic, ros2::path_type(), stamp, ros2::path(stamp, poses, "map"),
+                              latched);
   nav_msgs::Path msg;
   msg.header.stamp = to_ros(stamp);
   msg.header.frame_id = "map";
@@ -273,6 +336,7 @@ void BagWriter::write_path(const std::string& topic, double stamp,
 }
 
 void BagWriter::close() {
+  if (impl_->ros2) return impl_->ros2->mcap.close();
   if (!impl_->open) return;
   try {
     impl_->bag.close();
