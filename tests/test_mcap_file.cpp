@@ -2,11 +2,13 @@
 // a cut file reads up to the cut, a damaged chunk costs that chunk, a CDR
 // message shorter than its lengths costs that message.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
 
+#include "../src/io/crc32.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/cdr.hpp"
@@ -78,6 +80,18 @@ std::vector<std::pair<std::size_t, std::uint8_t>> records(const std::vector<std:
 }
 
 }  // namespace
+
+TEST(Crc32, TheFoldedCrcIsZlibsOnEveryLengthAndOffset) {
+  std::vector<std::uint8_t> b(70000);
+  std::uint32_t x = 1;
+  for (auto& v : b) v = static_cast<std::uint8_t>((x = x * 1103515245u + 12345u) >> 16);
+  for (std::size_t n : {0, 1, 15, 16, 63, 64, 65, 79, 80, 127, 128, 129, 1000, 4096, 65537})
+    for (std::size_t off : {0, 1, 3, 7})
+      for (std::uint32_t seed : {0u, 0x12345678u})
+        EXPECT_EQ(io::crc32(seed, b.data() + off, n),
+                  static_cast<std::uint32_t>(::crc32(seed, b.data() + off, static_cast<uInt>(n))))
+            << n << " " << off;
+}
 
 TEST(Cdr, AlignmentCountsFromAfterTheHeaderInBothByteOrders) {
   // uint8 1, then uint32 2 (3 bytes of padding), then float64 0.5 (at 8).

@@ -49,6 +49,7 @@ int run_simulate(const SimulateOptions& o);
 /// overrides it; the parameters without a flag come from here.
 struct DemoOptions {
   std::string out = "build/demo";
+  std::string format = "ros1";  ///< the recording's: ros1 | mcap (as simulate --format)
   bool quiet = false;
   config::Parameters params;
 };

@@ -166,11 +166,13 @@ int run_demo(const DemoOptions& d) {
   sim.building = demo.building;
   sim.seed = demo.seed;
   sim.out = recording;
+  sim.format = d.format;
   sim.quiet = d.quiet;
   const SimulationSummary simulated = simulate_to_folder(sim);
 
   MapOptions mo = map_options(d.params);
-  mo.bag = recording + "/run.bag";
+  // A ROS 2 recording is read as a rosbag2 folder, as `ros2 bag record` left it.
+  mo.bag = d.format == "mcap" ? recording : recording + "/run.bag";
   mo.out = map_dir;
   mo.quiet = d.quiet;
   mo.start_floor = simulated.floors.empty() ? 0 : simulated.floors.front();
@@ -178,7 +180,9 @@ int run_demo(const DemoOptions& d) {
   MappedRecording run = map_recording(mo, mapping_config(mo));
   const io::MapFolder& map = run.result.folder;
   io::write_map_folder(map_dir, map);
-  io::write_result_bag(d.out + "/result.bag", map);
+  // The result in the recording's format: MCAP for RViz2 and Foxglove.
+  const std::string result_bag = d.out + (d.format == "mcap" ? "/result.mcap" : "/result.bag");
+  io::write_result_bag(result_bag, map);
 
   Progress steps("demo", d.quiet);
   steps.note("demo: planning on the mapped navigation map");
@@ -205,7 +209,7 @@ int run_demo(const DemoOptions& d) {
                          {"status", "done"},
                          {"recording", recording},
                          {"map", map_dir},
-                         {"result_bag", d.out + "/result.bag"},
+                         {"result_bag", result_bag},
                          {"report", report.out},
                          {"ate_m", ev.trajectory.ate.rmse_m},
                          {"floor_altitude_error_m", ev.max_floor_altitude_error_m},

@@ -127,6 +127,8 @@ int main(int argc, char** argv) {
   auto* demo_cmd = app.add_subcommand(
       "demo", "the whole system on a simulated tour of the paper's building: map, plans, report");
   demo_cmd->add_option("--out", demo.out, "output folder")->capture_default_str();
+  demo_cmd->add_option("--format", demo.format, "the recording: ros1 (run.bag) or mcap (ROS 2)")
+      ->capture_default_str();
   demo_cmd->add_flag("-q,--quiet", demo.quiet, "print nothing but errors");
   add_config(demo_cmd);
   demo_cmd->callback([&] { code = run_demo(demo); });

@@ -18,8 +18,11 @@ std::size_t grow(std::vector<std::uint8_t>& out, std::size_t used, std::size_t e
   return out.size() - used;
 }
 
-Decompressed bz2(const std::uint8_t* data, std::size_t size, std::size_t expected) {
+Decompressed bz2(const std::uint8_t* data, std::size_t size, std::size_t expected,
+                 std::vector<std::uint8_t> buffer) {
   Decompressed out;
+  out.bytes = std::move(buffer);
+  out.bytes.clear();
   bz_stream s{};
   if (BZ2_bzDecompressInit(&s, 0, 0) != BZ_OK) return {};
   s.next_in = const_cast<char*>(reinterpret_cast<const char*>(data));
@@ -44,8 +47,11 @@ Decompressed bz2(const std::uint8_t* data, std::size_t size, std::size_t expecte
   return out;
 }
 
-Decompressed lz4(const std::uint8_t* data, std::size_t size, std::size_t expected) {
+Decompressed lz4(const std::uint8_t* data, std::size_t size, std::size_t expected,
+                 std::vector<std::uint8_t> buffer) {
   Decompressed out;
+  out.bytes = std::move(buffer);
+  out.bytes.clear();
   LZ4F_dctx* ctx = nullptr;
   if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION))) return {};
   std::size_t in_pos = 0, used = 0, hint = 1;
@@ -63,8 +69,29 @@ Decompressed lz4(const std::uint8_t* data, std::size_t size, std::size_t expecte
   return out;
 }
 
-Decompressed zstd(const std::uint8_t* data, std::size_t size, std::size_t expected) {
+Decompressed zstd(const std::uint8_t* data, std::size_t size, std::size_t expected,
+                  std::vector<std::uint8_t> buffer) {
   Decompressed out;
+  out.bytes = std::move(buffer);
+  out.bytes.clear();
+  // One frame that says its size, as MCAP writers make a chunk: decoded in
+  // one call straight into its place. Anything else (several frames, no
+  // size, damage) streams, keeping what decoded before the damage.
+  struct Context {
+    ZSTD_DCtx* ctx = ZSTD_createDCtx();
+    ~Context() { ZSTD_freeDCtx(ctx); }
+  };
+  thread_local Context one_shot;
+  if (one_shot.ctx && ZSTD_getFrameContentSize(data, size) == expected &&
+      ZSTD_findFrameCompressedSize(data, size) == size) {
+    out.bytes.resize(expected);
+    const std::size_t n = ZSTD_decompressDCtx(one_shot.ctx, out.bytes.data(), expected, data, size);
+    if (!ZSTD_isError(n) && n == expected) {
+      out.complete = true;
+      return out;
+    }
+    out.bytes.clear();
+  }
   ZSTD_DStream* ctx = ZSTD_createDStream();
   if (ctx == nullptr) return {};
   ZSTD_inBuffer in{data, size, 0};
@@ -86,16 +113,18 @@ Decompressed zstd(const std::uint8_t* data, std::size_t size, std::size_t expect
 }  // namespace
 
 Decompressed decompress_chunk(const std::string& compression, const std::uint8_t* data,
-                              std::size_t size, std::size_t expected) {
+                              std::size_t size, std::size_t expected,
+                              std::vector<std::uint8_t> buffer) {
   if (compression == "none") {
     Decompressed out;
+    out.bytes = std::move(buffer);
     out.bytes.assign(data, data + std::min(size, expected));
     out.complete = size == expected;
     return out;
   }
-  if (compression == "bz2") return bz2(data, size, expected);
-  if (compression == "lz4") return lz4(data, size, expected);
-  if (compression == "zstd") return zstd(data, size, expected);
+  if (compression == "bz2") return bz2(data, size, expected, std::move(buffer));
+  if (compression == "lz4") return lz4(data, size, expected, std::move(buffer));
+  if (compression == "zstd") return zstd(data, size, expected, std::move(buffer));
   return {};
 }
 

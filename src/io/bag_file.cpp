@@ -239,6 +239,7 @@ struct BagFile::Impl {
   BagDamage damage;
   std::uint64_t seq = 0;
   ChunkCache cache;
+  std::vector<std::uint8_t> stored;  ///< a compressed chunk as read, reused
 
   void scan_file();
   void add_connection(const RecordHead& h, const ByteSource& s);
@@ -387,14 +388,14 @@ void BagFile::Impl::scan_file() {
 const std::vector<std::uint8_t>* BagFile::Impl::chunk_bytes(std::uint32_t id) {
   return cache.get(
       id,
-      [&] {
+      [&](std::vector<std::uint8_t> reuse) {
         const Chunk& c = chunks[id];
         Decompressed d;
-        std::vector<std::uint8_t> stored;
         if (c.size <= kMaxChunkBytes && c.stored <= kMaxChunkBytes) {
           stored.resize(c.stored);
           if (src->read(c.data_pos, stored.size(), stored.data()))
-            d = decompress_chunk(c.compression, stored.data(), stored.size(), c.size);
+            d = decompress_chunk(c.compression, stored.data(), stored.size(), c.size,
+                                 std::move(reuse));
         }
         return d;  // what decoded before damage is still read
       },

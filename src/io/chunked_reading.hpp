@@ -20,33 +20,41 @@ inline constexpr std::uint32_t kNoChunk = 0xffffffffu;
 
 /// The decompressed chunks recently read, most recent first. A chunk that
 /// gave nothing is not tried again; each chunk that did not come out whole
-/// is counted once in `damage.skipped_chunks`.
+/// is counted once in `damage.skipped_chunks`. The storage of a chunk let go
+/// is reused for the next (a chunk is megabytes: fresh memory for each costs
+/// a page fault every 4 KiB).
 class ChunkCache {
  public:
+  using Load = std::function<Decompressed(std::vector<std::uint8_t> reuse)>;
   /// The chunk's bytes (what decoded before any damage), or null.
-  /// `load` decompresses it.
-  const std::vector<std::uint8_t>* get(std::uint32_t id, const std::function<Decompressed()>& load,
-                                       BagDamage& damage) {
+  /// `load` decompresses it into the storage it is given.
+  const std::vector<std::uint8_t>* get(std::uint32_t id, const Load& load, BagDamage& damage) {
     for (auto it = cache_.begin(); it != cache_.end(); ++it)
       if (it->first == id) {
         cache_.splice(cache_.begin(), cache_, it);
         return &cache_.front().second;
       }
     if (broken_.count(id)) return nullptr;
-    Decompressed d = load();
+    Decompressed d = load(std::move(spare_));
+    spare_.clear();
     if (!d.complete && damaged_.insert(id).second) ++damage.skipped_chunks;
     if (d.bytes.empty()) {
       broken_.insert(id);
+      spare_ = std::move(d.bytes);
       return nullptr;
     }
     constexpr std::size_t kCachedChunks = 4;
-    if (cache_.size() >= kCachedChunks) cache_.pop_back();
+    if (cache_.size() >= kCachedChunks) {
+      spare_ = std::move(cache_.back().second);
+      cache_.pop_back();
+    }
     cache_.emplace_front(id, std::move(d.bytes));
     return &cache_.front().second;
   }
 
  private:
   std::list<std::pair<std::uint32_t, std::vector<std::uint8_t>>> cache_;
+  std::vector<std::uint8_t> spare_;
   std::unordered_set<std::uint32_t> broken_, damaged_;
 };
 

@@ -8,14 +8,13 @@
 // skipped, as the specification asks of records a reader does not know.
 #include "munes/io/mcap_file.hpp"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cstring>
 #include <map>
 #include <unordered_map>
 
 #include "chunked_reading.hpp"
+#include "crc32.hpp"
 #include "munes/core/error.hpp"
 #include "wire_reader.hpp"
 
@@ -42,15 +41,7 @@ std::uint64_t le(const std::uint8_t* p, int bytes) {
   return v;
 }
 
-std::uint32_t crc32_of(const std::uint8_t* p, std::size_t n) {
-  uLong crc = ::crc32(0L, Z_NULL, 0);
-  while (n > 0) {  // zlib counts in uInt
-    const auto now = static_cast<uInt>(std::min<std::size_t>(n, 1u << 30));
-    crc = ::crc32(crc, p, now);
-    p += now, n -= now;
-  }
-  return static_cast<std::uint32_t>(crc);
-}
+std::uint32_t crc32_of(const std::uint8_t* p, std::size_t n) { return crc32(0, p, n); }
 
 // The fields of one record's content, every read bounded by it.
 using Fields = WireReader;
@@ -94,6 +85,7 @@ struct McapFile::Impl {
   BagDamage damage;
   std::uint64_t seq = 0;
   ChunkCache cache;
+  std::vector<std::uint8_t> stored;  ///< a compressed chunk as read, reused
 
   bool read_bytes(std::uint64_t pos, std::uint64_t n, std::vector<std::uint8_t>& out) const {
     if (n > kMaxRecordBytes) return false;
@@ -354,13 +346,17 @@ void McapFile::Impl::scan_records(const std::uint8_t* p, std::size_t n, std::uin
 const std::vector<std::uint8_t>* McapFile::Impl::chunk_bytes(std::uint32_t id) {
   return cache.get(
       id,
-      [&] {
+      [&](std::vector<std::uint8_t> reuse) {
         const Chunk& c = chunks[id];
         Decompressed d;
-        std::vector<std::uint8_t> stored;
-        if (c.stored <= kMaxChunkBytes && read_bytes(c.records_pos, c.stored, stored))
-          d = decompress_chunk(c.compression.empty() ? "none" : c.compression, stored.data(),
-                               stored.size(), c.size);
+        if (c.compression.empty()) {  // read in place: no copy
+          d.bytes = std::move(reuse);
+          d.complete = c.stored == c.size && read_bytes(c.records_pos, c.stored, d.bytes);
+          if (!d.complete) d.bytes.clear();
+        } else if (c.stored <= kMaxChunkBytes && read_bytes(c.records_pos, c.stored, stored)) {
+          d = decompress_chunk(c.compression, stored.data(), stored.size(), c.size,
+                               std::move(reuse));
+        }
         // A CRC that does not match condemns the whole chunk: which of its
         // bytes are wrong is not known.
         if (d.complete && c.crc != 0 && crc32_of(d.bytes.data(), d.bytes.size()) != c.crc) d = {};

@@ -1,13 +1,13 @@
 #include "munes/io/mcap_writer.hpp"
 
 #include <lz4frame.h>
-#include <zlib.h>
 #include <zstd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 
+#include "crc32.hpp"
 #include "munes/core/error.hpp"
 #include "munes/io/atomic_file.hpp"
 #include "munes/io/mcap_file.hpp"
@@ -57,7 +57,7 @@ class Content {
 };
 
 std::uint32_t crc_add(std::uint32_t crc, const std::vector<std::uint8_t>& b) {
-  return static_cast<std::uint32_t>(::crc32(crc, b.data(), static_cast<uInt>(b.size())));
+  return crc32(crc, b.data(), b.size());
 }
 
 std::vector<std::uint8_t> compress(McapCompression c, const std::vector<std::uint8_t>& in) {
