@@ -258,23 +258,34 @@ TEST(McapFile, ACdrMessageShorterThanItsLengthsIsSkippedAndCounted) {
 
 TEST(McapFile, BothSpellingsOfATypeReadAndAnotherTypeIsListedNotRead) {
   const std::string path = (test::scratch_dir("mcap") / "types.mcap").string();
-  {
+  const auto write = [&](const std::string& scan_type) {
     io::McapWriter w(path);
     io::CdrWriter p;
     p.header(7.0, "baro").put(100000.0).put(0.0);
     const auto ros1_name = w.add_schema("sensor_msgs/FluidPressure", "ros2msg", "");
     w.write(w.add_channel("/pressure", ros1_name, "cdr"), 7000000000, 7000000000, p.data());
     const auto imu = w.add_schema("sensor_msgs/msg/Imu", "ros2msg", "");
-    w.write(w.add_channel("/velodyne_points", imu, "cdr"), 7000000000, 7000000000, p.data());
+    w.write(w.add_channel("/imu", imu, "cdr"), 7000000000, 7000000000, p.data());
+    const auto scan = w.add_schema(scan_type, "ros2msg", "");
+    w.write(w.add_channel("/velodyne_points", scan, "cdr"), 7000000000, 7000000000, p.data());
     w.close();
-  }
+  };
+  write("sensor_msgs/PointCloud2");
   const test::Read r = read_all(path);
   ASSERT_EQ(r.pressure.size(), 1u);
   EXPECT_EQ(r.pressure[0].pressure_pa, 100000.0);
-  EXPECT_TRUE(r.scans.empty());
-  ASSERT_FALSE(r.report.warnings.empty());
-  EXPECT_NE(r.report.warnings[0].find("sensor_msgs/msg/Imu"), std::string::npos);
-  EXPECT_EQ(io::read_bag_info(path).topics.size(), 2u);
+  EXPECT_EQ(r.report.skipped_messages, 1u) << "the 'scan' is not a PointCloud2's bytes";
+  EXPECT_EQ(io::read_bag_info(path).topics.size(), 3u);
+  // The scan topic recorded with another type: one line naming both.
+  write("sensor_msgs/msg/Imu");
+  try {
+    read_all(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--scan-topic /velodyne_points is sensor_msgs/msg/Imu"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(McapFile, NotAnMcapFileIsOneClearLine) {

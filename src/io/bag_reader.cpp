@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 
+#include "munes/core/error.hpp"
 #include "munes/io/bag.hpp"
 #include "munes/io/point_cloud2.hpp"
 #include "munes/io/recording.hpp"
@@ -59,6 +60,21 @@ BagReadReport read_bag(const std::string& path, const BagReadOptions& options,
   BagReadReport report;
   bool warned_ring = false, warned_time = false;
   Scan scan;
+  // A topic recorded only with another type is a wrong --*-topic, said once.
+  const auto check_type = [&](const std::string& topic, const char* type, const char* option) {
+    std::string other;
+    for (const BagConnection& c : bag.connections()) {
+      if (c.topic != topic) continue;
+      if (ros1_type_name(c.type) == type) return;
+      other = c.type;
+    }
+    if (!other.empty())
+      throw InputError(std::string(option) + " " + topic + " is " + other + " in bag '" + path +
+                       "', not " + type);
+  };
+  if (on_scan) check_type(options.scan_topic, "sensor_msgs/PointCloud2", "--scan-topic");
+  if (on_pressure)
+    check_type(options.pressure_topic, "sensor_msgs/FluidPressure", "--pressure-topic");
   const auto want = [&](const BagConnection& c) {
     return (on_scan && c.topic == options.scan_topic) ||
            (on_pressure && c.topic == options.pressure_topic);
