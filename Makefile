@@ -53,7 +53,7 @@ fuzz: build
 	  -DMUNES_FUZZ=ON -DMUNES_BUILD_TESTS=OFF -DMUNES_BUILD_BENCH=OFF \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
-	@cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_bag fuzz_mcap fuzz_ros_messages fuzz_files fuzz_yaml fuzz_map_folder
+	@cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_bag fuzz_mcap fuzz_sqlite fuzz_ros_messages fuzz_files fuzz_yaml fuzz_map_folder
 	@bash scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS) $(BUILD)/bin/munes
 
 format:
