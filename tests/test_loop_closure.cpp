@@ -43,7 +43,7 @@ Eigen::Isometry3d placed(const Eigen::Vector3d& at) {
 struct Walk {
   std::vector<KeyframeRecord> keyframes;
   std::vector<Eigen::Isometry3d> estimates;
-  std::vector<int> labels;
+  LoopFloorLabels labels;
   double t = 0;
 
   // A keyframe that sees `points` (world frame) from the sensor at `truth`;
@@ -62,7 +62,8 @@ struct Walk {
     k.odometry = estimate;
     keyframes.push_back(std::move(k));
     estimates.push_back(estimate);
-    labels.push_back(label);
+    labels.label.push_back(label);
+    labels.in_stairwell.push_back(false);
   }
   // Eight keyframes 0.5 m apart along x through the room centred at
   // `centre` (world), `side` metres off its centre line, the map `drift`
@@ -273,7 +274,25 @@ TEST(LoopClosure, KeyframesOnAStairwellsLandingAreOnItsFloor) {
     poses.push_back(placed({0, 0, z + 0.75}));
   }
   const std::vector<KeyframePlace> places = place_keyframes(keyframes, track, 1.0);
-  const std::vector<int> labels =
+  const LoopFloorLabels labels =
       loop_floor_labels(keyframes, places, track, poses, {{1, 0.0}, {2, 3.6}}, 0.75, 1.0);
-  EXPECT_EQ(labels, (std::vector<int>{1, 1, loop::kNoFloorLabel, 2, loop::kNoFloorLabel}));
+  EXPECT_EQ(labels.label, (std::vector<int>{1, 1, loop::kNoFloorLabel, 2, loop::kNoFloorLabel}));
+  // The landings are labelled by the stairwell rule alone.
+  EXPECT_EQ(labels.in_stairwell, (std::vector<bool>{false, true, false, true, false}));
+}
+
+TEST(LoopClosure, AStairwellsLandingIsClosedByPositionOnly) {
+  // A landing passed twice. Every stairwell of a design looks the same
+  // there: Scan Context, which finds it as any place, may not; the position may.
+  TwoPasses p = passed_twice(room(5), {});
+  EXPECT_FALSE(accepted_sources(p.run.search(every_query(false)), p.run, p.first, p.last).empty());
+  for (std::size_t k = 0; k < p.run.keyframes.size(); ++k)
+    p.run.labels.in_stairwell[k] = p.run.labels.label[k] != loop::kNoFloorLabel;
+  const LoopSearch by_appearance = p.run.search(every_query(false));
+  EXPECT_TRUE(by_appearance.candidates.empty());
+  for (const bool queried : by_appearance.queried) EXPECT_FALSE(queried);
+  const std::vector<std::string> found =
+      accepted_sources(p.run.search(every_query(true)), p.run, p.first, p.last);
+  ASSERT_GE(found.size(), 4u);
+  for (const std::string& s : found) EXPECT_EQ(s, "position");
 }

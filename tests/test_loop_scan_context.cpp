@@ -80,11 +80,13 @@ struct Stream {
   double t = 0, path = 0;
   std::vector<std::optional<LoopCandidate>> found;
   explicit Stream(LoopDetectorConfig c) : detector(c) {}
-  std::vector<std::size_t> visit(std::uint64_t place, int label, int n = 8) {
+  std::vector<std::size_t> visit(std::uint64_t place, int label, int n = 8,
+                                 bool in_stairwell = false) {
     std::vector<std::size_t> ids;
     for (int k = 0; k < n; ++k) {
       const std::vector<LevelPoint> pts = seen_from(place_points(place), 0.5 * k - 2, 0, 0.1 * k);
-      const LoopKeyframe key{next, t, path, label, Eigen::Vector2d(1000.0 * next, 0), 0.0};
+      const LoopKeyframe key{next, t,           path, label, Eigen::Vector2d(1000.0 * next, 0),
+                             0.0,  in_stairwell};
       found.push_back(detector.add_and_query(
           key, {make_scan_context(pts, kSensorHeight), make_wall_image(pts, kSensorHeight)}));
       ids.push_back(next++);
@@ -137,4 +139,55 @@ TEST(LoopDetector, FindsKeyframesAddedSinceTheLastFloorChange) {
   for (std::size_t id : again) closed += matched_within(s.found[id], back);
   EXPECT_GE(closed, 6);
   for (std::size_t id : back) EXPECT_FALSE(s.found[id].has_value());
+}
+
+TEST(LoopDetector, AStairwellsLandingIsNeitherAScanContextQueryNorMatch) {
+  // Two stairwells of one design on one floor, the estimates far apart: their
+  // landings look the same, so Scan Context would join them.
+  for (const bool labels : {true, false}) {
+    LoopDetectorConfig c;
+    c.use_floor_labels = labels;
+    Stream s(c);
+    const auto first = s.visit(1, 1, 8, true);
+    s.walk(60, 30);
+    const auto second = s.visit(1, 1, 8, true);
+    int landing_to_landing = 0;
+    for (std::size_t id : second) landing_to_landing += matched_within(s.found[id], first);
+    if (!labels) {  // the ablation knows no floors, nor stairwells
+      EXPECT_GT(landing_to_landing, 4);
+      continue;
+    }
+    EXPECT_EQ(landing_to_landing, 0);
+    s.walk(60, 30);
+    const auto floor = s.visit(1, 1);  // the floor by a stairwell's door
+    for (std::size_t id : floor) EXPECT_FALSE(s.found[id].has_value());
+    s.walk(60, 30);
+    const auto landing = s.visit(1, 1, 8, true);
+    for (std::size_t id : landing) EXPECT_FALSE(s.found[id].has_value());
+    s.walk(60, 30);
+    const auto again = s.visit(1, 1);  // the floor's keyframes still match each other
+    int closed = 0;
+    for (std::size_t id : again) closed += matched_within(s.found[id], floor);
+    EXPECT_GE(closed, 6);
+  }
+}
+
+TEST(LoopDetector, AStairwellsLandingIsFoundByPosition) {
+  LoopDetectorConfig c;
+  c.use_positions = true;
+  LoopDetector d(c);
+  const std::vector<LevelPoint> pts = seen_from(place_points(1), 0, 0, 0);
+  const LoopDescriptor seen{make_scan_context(pts, kSensorHeight),
+                            make_wall_image(pts, kSensorHeight)};
+  const LoopKeyframe first{0, 0.0, 0.0, 1, Eigen::Vector2d(5, 5), 0.0, true};
+  const LoopKeyframe again{1, 60.0, 30.0, 1, Eigen::Vector2d(5.1, 5), 0.0, true};
+  EXPECT_TRUE(d.searches(again));
+  EXPECT_FALSE(d.add_and_query(first, seen).has_value());
+  const std::optional<LoopCandidate> found = d.add_and_query(again, seen);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_EQ(found->match, 0u);
+  EXPECT_EQ(found->source, CandidateSource::kPosition);
+  // Without positions the landing is not searched at all.
+  c.use_positions = false;
+  EXPECT_FALSE(LoopDetector(c).searches(again));
 }

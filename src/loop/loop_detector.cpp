@@ -67,7 +67,7 @@ void LoopDetector::release(const LoopKeyframe& k) {
     if (k.stamp - e.stamp <= config_.exclude_recent_s ||
         k.path_m - e.path_m <= config_.exclude_path_m)
       break;
-    tree_of(e.floor_label).add(pending_.front());
+    if (by_appearance(e)) tree_of(e.floor_label).add(pending_.front());
     searchable_[tree_key(e.floor_label)].push_back(pending_.front());
     pending_.pop_front();
   }
@@ -173,13 +173,18 @@ std::optional<LoopCandidate> LoopDetector::by_scan_context(const LoopKeyframe& k
   return best;
 }
 
+bool LoopDetector::searches(const LoopKeyframe& k) const {
+  if (config_.use_floor_labels && k.floor_label == kNoFloorLabel) return false;
+  return config_.use_positions || by_appearance(k);
+}
+
 std::optional<LoopCandidate> LoopDetector::add_and_query(const LoopKeyframe& k,
                                                          LoopDescriptor descriptor) {
   if (config_.use_floor_labels && k.floor_label == kNoFloorLabel) return std::nullopt;
   release(k);
   std::optional<LoopCandidate> best;
   if (config_.use_positions) best = by_position(k, descriptor.walls);
-  if (!best) best = by_scan_context(k, descriptor);
+  if (!best && by_appearance(k)) best = by_scan_context(k, descriptor);
   add(k, std::move(descriptor));
   return best;
 }

@@ -60,17 +60,18 @@ std::vector<KeyframePlace> place_keyframes(const std::vector<KeyframeRecord>& ke
   return out;
 }
 
-std::vector<int> loop_floor_labels(const std::vector<KeyframeRecord>& keyframes,
-                                   const std::vector<KeyframePlace>& places,
-                                   const baro::FloorTrack& track,
-                                   const std::vector<Eigen::Isometry3d>& poses,
-                                   const std::map<int, double>& floor_level, double sensor_height_m,
-                                   double guard_s) {
+LoopFloorLabels loop_floor_labels(const std::vector<KeyframeRecord>& keyframes,
+                                  const std::vector<KeyframePlace>& places,
+                                  const baro::FloorTrack& track,
+                                  const std::vector<Eigen::Isometry3d>& poses,
+                                  const std::map<int, double>& floor_level, double sensor_height_m,
+                                  double guard_s) {
   constexpr double kOnTheFloorM = 0.06;  // risers are 0.15-0.19 m
-  std::vector<int> out(keyframes.size(), loop::kNoFloorLabel);
+  LoopFloorLabels out{std::vector<int>(keyframes.size(), loop::kNoFloorLabel),
+                      std::vector<bool>(keyframes.size(), false)};
   for (std::size_t k = 0; k < keyframes.size(); ++k) {
     if (places[k].on_floor) {
-      out[k] = places[k].floor;
+      out.label[k] = places[k].floor;
       continue;
     }
     const double t = keyframes[k].stamp;
@@ -80,7 +81,8 @@ std::vector<int> loop_floor_labels(const std::vector<KeyframeRecord>& keyframes,
       if (tr.kind != transit::TransitionKind::kStairs) break;
       for (const int f : {tr.from_floor, tr.to_floor}) {
         const auto z = floor_level.find(f);
-        if (z != floor_level.end() && std::abs(feet - z->second) <= kOnTheFloorM) out[k] = f;
+        if (z != floor_level.end() && std::abs(feet - z->second) <= kOnTheFloorM)
+          out.label[k] = f, out.in_stairwell[k] = true;
       }
       break;
     }

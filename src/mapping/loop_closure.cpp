@@ -132,7 +132,7 @@ loop::LoopDescriptor describe_keyframe(const KeyframeRecord& k, const Eigen::Iso
 }
 
 LoopSearch search_loops(const std::vector<KeyframeRecord>& keyframes,
-                        const KeyframeDescriptors& descriptors, const std::vector<int>& labels,
+                        const KeyframeDescriptors& descriptors, const LoopFloorLabels& labels,
                         const std::vector<Eigen::Isometry3d>& poses, double floor_below_m,
                         double storey_m, const LoopClosureConfig& cfg) {
   LoopSearch out;
@@ -143,14 +143,19 @@ LoopSearch search_loops(const std::vector<KeyframeRecord>& keyframes,
   double path = 0, tied_at = -1e300;
   for (std::size_t k = 0; k < keyframes.size(); ++k) {
     if (k > 0) path += (poses[k].translation() - poses[k - 1].translation()).norm();
-    if (cfg.detector.use_floor_labels && labels[k] == loop::kNoFloorLabel) continue;
+    if (cfg.detector.use_floor_labels && labels.label[k] == loop::kNoFloorLabel) continue;
     const auto t0 = Clock::now();
     loop::LoopDescriptor d = made ? descriptors.descriptors[k]
                                   : describe_keyframe(keyframes[k], poses[k], floor_below_m, cfg);
     const double made_ms = made ? descriptors.ms[k] : 0.0;
-    const loop::LoopKeyframe place{
-        k, keyframes[k].stamp, path, labels[k], poses[k].translation().head<2>(), yaw_of(poses[k])};
-    if (path - tied_at < cfg.loop_spacing_m) {
+    const loop::LoopKeyframe place{k,
+                                   keyframes[k].stamp,
+                                   path,
+                                   labels.label[k],
+                                   poses[k].translation().head<2>(),
+                                   yaw_of(poses[k]),
+                                   labels.in_stairwell[k]};
+    if (path - tied_at < cfg.loop_spacing_m || !detector.searches(place)) {
       detector.add(place, std::move(d));
       continue;
     }

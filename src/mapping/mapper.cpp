@@ -351,7 +351,7 @@ MapResult Mapper::finish(bool use_pressure,
     std::map<int, double> level;
     for (const auto& [label, var] : built.floor_variable)
       level[label] = built.graph.floor_altitude(var);
-    const std::vector<int> floor_of =
+    const LoopFloorLabels floor_of =
         loop_floor_labels(keyframes_, places, out.track, before, level, sum.sensor_height_m,
                           config_.graph.floor_guard_s);
     LoopSearch loops =

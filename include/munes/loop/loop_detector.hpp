@@ -95,6 +95,10 @@ struct LoopKeyframe {
   /// The map's estimate (before loop closure): horizontal position [m] and heading [rad].
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   double yaw_rad = 0;
+  /// On a stairwell's landing: every stairwell of one design looks the same
+  /// there, so its appearance cannot tell which one this is. With floor
+  /// labels it is searched and found by position only, not by Scan Context.
+  bool in_stairwell = false;
 };
 
 /// What the detector keeps of a keyframe's cloud.
@@ -130,8 +134,11 @@ class LoopDetector {
   /// Searches keyframe `k`'s best older match among the eligible ones of its
   /// floor label (a position candidate first, else Scan Context's), then adds
   /// it: it becomes searchable once it leaves the exclusion window of a later
-  /// query. With floor labels, a keyframe labelled kNoFloorLabel is left out.
+  /// query. With floor labels, a keyframe labelled kNoFloorLabel is left out,
+  /// and one in a stairwell takes part by position only.
   std::optional<LoopCandidate> add_and_query(const LoopKeyframe& k, LoopDescriptor descriptor);
+  /// Whether add_and_query searches a match for `k` (by either source).
+  bool searches(const LoopKeyframe& k) const;
   /// Adds `k` without a search.
   void add(const LoopKeyframe& k, LoopDescriptor descriptor);
 
@@ -143,6 +150,10 @@ class LoopDetector {
   /// The tree a label searches: its own, or the one of all without labels.
   int tree_key(int label) const { return config_.use_floor_labels ? label : 0; }
   Tree& tree_of(int label);
+  /// Whether Scan Context may propose `k` or propose a match for it.
+  bool by_appearance(const LoopKeyframe& k) const {
+    return !(config_.use_floor_labels && k.in_stairwell);
+  }
   /// Moves the keyframes that have left the exclusion window of `k` into their trees.
   void release(const LoopKeyframe& k);
   /// The drift possible between an older entry and `k` [m].

@@ -31,14 +31,15 @@ std::vector<KeyframePlace> place_keyframes(const std::vector<KeyframeRecord>& ke
 /// of a riser: the barometer's plateau begins seconds after the robot steps
 /// off the stairs (its trailing mean lags) while the LiDAR's height already
 /// shows the floor, and a stairwell's landing is part of its floor.
-/// loop::kNoFloorLabel elsewhere (on the steps, in a car). `poses`: the
-/// keyframes' sensor poses.
-std::vector<int> loop_floor_labels(const std::vector<KeyframeRecord>& keyframes,
-                                   const std::vector<KeyframePlace>& places,
-                                   const baro::FloorTrack& track,
-                                   const std::vector<Eigen::Isometry3d>& poses,
-                                   const std::map<int, double>& floor_level, double sensor_height_m,
-                                   double guard_s);
+/// loop::kNoFloorLabel elsewhere (on the steps, in a car). A landing's
+/// keyframes are marked in_stairwell: every stairwell of a design looks the
+/// same there. `poses`: the keyframes' sensor poses.
+LoopFloorLabels loop_floor_labels(const std::vector<KeyframeRecord>& keyframes,
+                                  const std::vector<KeyframePlace>& places,
+                                  const baro::FloorTrack& track,
+                                  const std::vector<Eigen::Isometry3d>& poses,
+                                  const std::map<int, double>& floor_level, double sensor_height_m,
+                                  double guard_s);
 
 /// The 6x6 information (rotation, translation; in keyframe `from`'s frame)
 /// of the odometry between keyframes `from` and `to`: the mean of their

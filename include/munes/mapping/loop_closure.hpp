@@ -68,7 +68,17 @@ struct LoopSearch {
   std::vector<io::MapLoop> candidates;  ///< every candidate, verified or refused
   std::vector<VerifiedLoop> accepted;
   std::vector<double> query_ms;  ///< per query: descriptors and search, one core [ms]
-  std::vector<bool> queried;     ///< per keyframe: a query (with labels, those on a floor)
+  /// Per keyframe: a query (with labels, those on a floor; on a stairwell's
+  /// landing, only with positions).
+  std::vector<bool> queried;
+};
+
+/// Each keyframe's floor label for the loop search (loop_floor_labels).
+struct LoopFloorLabels {
+  std::vector<int> label;
+  /// Labelled only for standing on a stairwell's landing: a position query
+  /// and match only (loop::LoopKeyframe::in_stairwell).
+  std::vector<bool> in_stairwell;
 };
 
 /// The loop descriptors of the keyframes, made as each is added (its cloud
@@ -92,14 +102,15 @@ loop::LoopDescriptor describe_keyframe(const KeyframeRecord& k, const Eigen::Iso
                                        double floor_below_m, const LoopClosureConfig& config);
 
 /// Every keyframe queried in time order (its tree holds the older keyframes
-/// of `labels[k]`'s floor outside the exclusion window; with labels, those
-/// labelled loop::kNoFloorLabel are not queried). `poses`: the map's
+/// of `labels.label[k]`'s floor outside the exclusion window; with labels,
+/// those labelled loop::kNoFloorLabel are not queried, and those in a
+/// stairwell only by position). `poses`: the map's
 /// keyframe poses before loop closure; `descriptors` as the keyframes were
 /// added (made here from `poses` where they do not fit `config`);
 /// `floor_below_m` the sensor's height above the floor where a keyframe did
 /// not see it; `storey_m` the height of a storey.
 LoopSearch search_loops(const std::vector<KeyframeRecord>& keyframes,
-                        const KeyframeDescriptors& descriptors, const std::vector<int>& labels,
+                        const KeyframeDescriptors& descriptors, const LoopFloorLabels& labels,
                         const std::vector<Eigen::Isometry3d>& poses, double floor_below_m,
                         double storey_m, const LoopClosureConfig& config);
 
