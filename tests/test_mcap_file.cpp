@@ -235,6 +235,21 @@ TEST(McapFile, ADamagedChunkCostsThatChunkAlone) {
   EXPECT_GT(damage.skipped_bytes, 0u);
 }
 
+TEST(McapFile, AMessageIndexPointingAnywhereCostsNothingButThatChunksIndex) {
+  // Offsets past the chunk, at its end and near 2^64 (where a sum wraps).
+  for (std::uint64_t offset : {std::uint64_t{1} << 40, std::uint64_t{490}, ~std::uint64_t{0} - 3}) {
+    auto bytes = test::bytes_of(write_counts("index.mcap"));
+    for (const auto& [at, op] : records(bytes))
+      if (op == 0x07) {  // the first message index: channel u16, u32 length, (time, offset)...
+        std::memcpy(&bytes[at + 9 + 2 + 4 + 8], &offset, 8);
+        break;
+      }
+    const std::vector<int> got = read_counts(bytes);
+    EXPECT_EQ(got.size(), 60u) << offset;
+    EXPECT_TRUE(std::is_sorted(got.begin(), got.end()));
+  }
+}
+
 TEST(McapFile, ACdrMessageShorterThanItsLengthsIsSkippedAndCounted) {
   const std::string path = (test::scratch_dir("mcap") / "short.mcap").string();
   {

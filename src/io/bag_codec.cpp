@@ -82,7 +82,12 @@ Decompressed zstd(const std::uint8_t* data, std::size_t size, std::size_t expect
     ~Context() { ZSTD_freeDCtx(ctx); }
   };
   thread_local Context one_shot;
-  if (one_shot.ctx && ZSTD_getFrameContentSize(data, size) == expected &&
+  // A size claimed far beyond what the input can hold (zstd's ratio on
+  // sensor data is a few) is not allocated at once: streaming grows the
+  // output only as bytes come out.
+  constexpr std::size_t kLargestRatio = 256;
+  if (one_shot.ctx && expected <= kLargestRatio * size &&
+      ZSTD_getFrameContentSize(data, size) == expected &&
       ZSTD_findFrameCompressedSize(data, size) == size) {
     out.bytes.resize(expected);
     const std::size_t n = ZSTD_decompressDCtx(one_shot.ctx, out.bytes.data(), expected, data, size);

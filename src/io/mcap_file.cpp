@@ -373,7 +373,8 @@ void McapFile::Impl::index_chunks() {
     const Chunk& c = chunks[id];
     const bool index_fits =
         c.indexed && std::all_of(c.index.begin(), c.index.end(), [&](const MessageRef& r) {
-          return r.pos + kRecordHead + kMessageFixed <= c.size && by_id.count(r.channel);
+          return r.pos < c.size && c.size - r.pos >= kRecordHead + kMessageFixed &&
+                 by_id.count(r.channel);
         });
     if (index_fits) {
       refs.insert(refs.end(), c.index.begin(), c.index.end());
@@ -406,7 +407,8 @@ bool McapFile::Impl::message_at(const MessageRef& ref, std::vector<std::uint8_t>
     p = file_record.data(), n = file_record.size();
   } else {
     const auto* bytes = chunk_bytes(ref.chunk);
-    if (bytes == nullptr || ref.pos + kRecordHead > bytes->size()) return false;
+    if (bytes == nullptr || ref.pos >= bytes->size() || bytes->size() - ref.pos < kRecordHead)
+      return false;
     p = bytes->data() + ref.pos;
     n = bytes->size() - ref.pos;
   }
