@@ -10,6 +10,8 @@
 #include <string>
 
 #include "munes/core/error.hpp"
+#include "munes/io/point_cloud2.hpp"
+#include "munes/io/recording.hpp"
 
 namespace munes::fuzz {
 
@@ -26,6 +28,25 @@ inline std::string as_file(const std::uint8_t* data, std::size_t size, const cha
     std::fclose(f);
   }
   return path;
+}
+
+/// Every message of a recording decoded as the readers decode it: as a
+/// PointCloud2 and as a FluidPressure, in its connection's encoding.
+inline void decode_every_message(munes::io::RecordingFile& file) {
+  munes::Scan scan;
+  for (const auto& c : file.connections()) (void)file.count(c.id);
+  file.read([](const munes::io::BagConnection&) { return true; },
+            [&](const munes::io::BagMessage& m) {
+              const auto encoding = m.connection->encoding;
+              std::string why;
+              munes::io::PointCloud2View view;
+              if (munes::io::parse_point_cloud2(m.data, m.size, view, why, encoding))
+                munes::io::decode_point_cloud2(view, scan);
+              munes::PressureSample sample;
+              munes::io::parse_fluid_pressure(m.data, m.size, sample, why, encoding);
+            });
+  (void)file.damage().summary();
+  (void)file.storage();
 }
 
 template <typename F>

@@ -42,11 +42,7 @@ std::string slurp(const fs::path& p) {
 TEST(McapPeers, ARunWrittenByFoxglovesMcapMapsExactlyAsItsRos1Bag) {
   const fs::path& dir = munes::test::scratch_dir("mcap_peers");
   const std::string run = (dir / "run").string();
-  ASSERT_EQ(run_cli("simulate -q --building building1 --scenario elevator --seed 3 "
-                    "--azimuth-step 2.0 --out " +
-                    run)
-                .code,
-            0);
+  ASSERT_EQ(munes::test::simulate_short_ride(run), 0);
   const std::string bag = run + "/run.bag";
   ASSERT_EQ(run_cli("odometry -q --bag " + bag + " --out " + run + "/odometry.tum").code, 0);
   const auto baro = run_cli("baro --json --bag " + bag);

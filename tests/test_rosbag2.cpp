@@ -58,11 +58,7 @@ void expect_same(const test::Read& a, const test::Read& b) {
 
 TEST(Rosbag2, ASplitSqliteFolderMapsExactlyAsItsRos1Bag) {
   const std::string run = (dir() / "run").string();
-  ASSERT_EQ(run_cli("simulate -q --building building1 --scenario elevator --seed 3 "
-                    "--azimuth-step 2.0 --out " +
-                    run)
-                .code,
-            0);
+  ASSERT_EQ(munes::test::simulate_short_ride(run), 0);
   const std::string bag = run + "/run.bag";
   const std::string folder = to_rosbag2(bag, "run_rosbag2", "--splits 3");
   ASSERT_TRUE(fs::exists(folder + "/run_rosbag2_2.db3"));

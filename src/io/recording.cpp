@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "munes/core/error.hpp"
+#include "munes/io/bag.hpp"
 #include "munes/io/bag_file.hpp"
 #include "munes/io/input_file.hpp"
 #include "munes/io/mcap_file.hpp"
@@ -13,6 +14,8 @@
 #include "munes/io/sqlite_file.hpp"
 
 namespace munes::io {
+
+bool is_mcap_path(const std::string& path) { return path.ends_with(".mcap"); }
 
 std::string ros1_type_name(const std::string& type) {
   const auto at = type.find("/msg/");

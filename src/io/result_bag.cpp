@@ -72,8 +72,7 @@ void write_result_bag(const std::string& path, const MapFolder& map) {
   if (map.trajectory.empty()) throw InputError("result bag: the map has no trajectory");
   const double t0 = map.trajectory.front().stamp;
   // An MCAP result as a recorder would write it: zstd chunks.
-  const bool mcap = path.size() >= 5 && path.compare(path.size() - 5, 5, ".mcap") == 0;
-  BagWriter bag(path, mcap ? BagCompression::Zstd : BagCompression::None);
+  BagWriter bag(path, is_mcap_path(path) ? BagCompression::Zstd : BagCompression::None);
   bag.write_map_cloud("/munes/map", t0, map.map, true);
   bag.write_path("/munes/path", t0, map.trajectory, true);
   bag.write_markers("/munes/objects", t0, object_markers(map), true);

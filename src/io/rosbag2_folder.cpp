@@ -21,13 +21,9 @@ std::string field(const YAML::Node& n, const char* key) {
   return n && n.IsMap() && n[key] && n[key].IsScalar() ? n[key].as<std::string>() : "";
 }
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 bool storage_name(const std::string& name) {
   for (const char* ext : {".mcap", ".db3", ".mcap.zstd", ".db3.zstd"})
-    if (ends_with(name, ext)) return true;
+    if (name.ends_with(ext)) return true;
   return false;
 }
 
@@ -113,7 +109,8 @@ struct Rosbag2Folder::Impl {
   std::vector<std::unique_ptr<RecordingFile>> files;
   std::vector<std::map<std::uint32_t, std::uint32_t>> ids;  ///< per file: its id -> ours
   std::vector<BagConnection> connections;
-  BagDamage damage;
+  BagDamage damage;         ///< the folder's own: missing files, damaged whole-file or message zstd
+  mutable BagDamage total;  ///< its own and every file's
   std::vector<std::string> missing;
   fs::path scratch;                   ///< decompressed files
   std::vector<std::uint8_t> message;  ///< a message decompressed
@@ -126,7 +123,29 @@ struct Rosbag2Folder::Impl {
   std::vector<std::string> storage_files() const;
   std::string plain(const std::string& path);
   void add(std::unique_ptr<RecordingFile> file);
+  bool unpack(BagMessage& msg);
 };
+
+// compression_mode MESSAGE: each message a zstd frame (a CDR message begins
+// 00 0x, never with zstd's magic), decoded into `message`; false, counted,
+// when it does not decode.
+bool Rosbag2Folder::Impl::unpack(BagMessage& msg) {
+  if (msg.size < 4 || !std::equal(kZstdMagic.begin(), kZstdMagic.end(), msg.data)) return true;
+  const auto size = ZSTD_getFrameContentSize(msg.data, msg.size);
+  constexpr unsigned long long kLargest = 1ull << 30;
+  std::size_t got = 0;
+  if (size != ZSTD_CONTENTSIZE_ERROR && size != ZSTD_CONTENTSIZE_UNKNOWN && size <= kLargest) {
+    message.resize(size);
+    got = ZSTD_decompress(message.data(), message.size(), msg.data, msg.size);
+  }
+  if (size > kLargest || ZSTD_isError(got) || got != size) {
+    ++damage.skipped_records;
+    return false;
+  }
+  msg.data = message.data();
+  msg.size = message.size();
+  return true;
+}
 
 // The files to read: metadata's (a path that does not resolve in the folder
 // is tried by its name alone: early releases wrote it with the folder's),
@@ -154,7 +173,7 @@ std::vector<std::string> Rosbag2Folder::Impl::storage_files() const {
 
 // A file compressed whole, decompressed into the scratch folder.
 std::string Rosbag2Folder::Impl::plain(const std::string& path) {
-  if (!ends_with(path, ".zstd")) return path;
+  if (!path.ends_with(".zstd")) return path;
   if (scratch.empty()) {
     scratch = fs::temp_directory_path() / ("munes_rosbag2_" + std::to_string(::getpid()) + "_" +
                                            std::to_string(reinterpret_cast<std::uintptr_t>(this)));
@@ -195,7 +214,6 @@ Rosbag2Folder::Rosbag2Folder(const std::string& folder) : impl_(std::make_unique
       continue;
     }
     m.add(open_recording(m.plain(path)));
-    m.damage += m.files.back()->damage();
   }
   if (m.files.empty())
     throw InputError("bag folder '" + folder + "' holds no storage file munes reads (.mcap, .db3)" +
@@ -207,7 +225,11 @@ Rosbag2Folder::Rosbag2Folder(const std::string& folder) : impl_(std::make_unique
 Rosbag2Folder::~Rosbag2Folder() = default;
 
 const std::vector<BagConnection>& Rosbag2Folder::connections() const { return impl_->connections; }
-const BagDamage& Rosbag2Folder::damage() const { return impl_->damage; }
+const BagDamage& Rosbag2Folder::damage() const {
+  impl_->total = impl_->damage;
+  for (const auto& f : impl_->files) impl_->total += f->damage();
+  return impl_->total;
+}
 
 std::uint64_t Rosbag2Folder::message_count() const {
   std::uint64_t n = 0;
@@ -247,40 +269,12 @@ void Rosbag2Folder::read(const std::function<bool(const BagConnection&)>& want,
   for (std::size_t i = 0; i < m.files.size(); ++i) {
     RecordingFile& f = *m.files[i];
     const auto& ids = m.ids[i];
-    const BagDamage before = f.damage();
     f.read([&](const BagConnection& c) { return want(m.connections[ids.at(c.id)]); },
            [&](const BagMessage& msg) {
              BagMessage ours = msg;
              ours.connection = &m.connections[ids.at(msg.connection->id)];
-             // compression_mode MESSAGE: each message a zstd frame (a CDR
-             // message begins 00 0x, never with zstd's magic).
-             if (msg.size >= 4 && std::equal(kZstdMagic.begin(), kZstdMagic.end(), msg.data)) {
-               const auto size = ZSTD_getFrameContentSize(msg.data, msg.size);
-               constexpr unsigned long long kLargest = 1ull << 30;
-               if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN ||
-                   size > kLargest) {
-                 ++m.damage.skipped_records;
-                 return;
-               }
-               m.message.resize(size);
-               const std::size_t got =
-                   ZSTD_decompress(m.message.data(), m.message.size(), msg.data, msg.size);
-               if (ZSTD_isError(got) || got != size) {
-                 ++m.damage.skipped_records;
-                 return;
-               }
-               ours.data = m.message.data();
-               ours.size = m.message.size();
-             }
-             on_message(ours);
+             if (m.unpack(ours)) on_message(ours);
            });
-    // What reading found damaged beyond what opening did.
-    BagDamage after = f.damage();
-    after.skipped_records -= std::min(after.skipped_records, before.skipped_records);
-    after.skipped_chunks -= std::min(after.skipped_chunks, before.skipped_chunks);
-    after.skipped_bytes = after.unindexed_chunks = 0;
-    after.truncated = after.truncated && !before.truncated;
-    m.damage += after;
   }
 }
 

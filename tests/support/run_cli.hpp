@@ -30,4 +30,14 @@ inline CliRun run_cli(const std::string& args) {
   return run_shell(std::string(MUNES_CLI) + " " + args + " 2>&1");
 }
 
+/// building1's elevator scenario at a 2 deg azimuth step into `out` (a ride
+/// to compare, small enough to read several times); the simulate exit code.
+inline int simulate_short_ride(const std::string& out) {
+  return run_cli(
+             "simulate -q --building building1 --scenario elevator --seed 3 "
+             "--azimuth-step 2.0 --out " +
+             out)
+      .code;
+}
+
 }  // namespace munes::test

@@ -64,6 +64,9 @@ enum class BagCompression { None, Bz2, Lz4, Zstd };
 /// so a failed run never leaves a bag that looks whole. A path ending in
 /// `.mcap` is written as MCAP with ROS 2 (CDR) messages, profile `ros2`,
 /// for ros2 bag, RViz2 and Foxglove; any other as a ROS1 bag.
+/// A path BagWriter writes as MCAP: one ending in `.mcap`.
+bool is_mcap_path(const std::string& path);
+
 class BagWriter {
  public:
   explicit BagWriter(const std::string& path, BagCompression compression = BagCompression::None);

@@ -49,10 +49,6 @@ ros::Time to_ros(double stamp) {
 
 namespace {
 
-bool is_mcap_path(const std::string& path) {
-  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".mcap") == 0;
-}
-
 std::uint64_t to_ns(double stamp) {
   return stamp > 0 && std::isfinite(stamp) ? static_cast<std::uint64_t>(std::llround(stamp * 1e9))
                                            : 0;
