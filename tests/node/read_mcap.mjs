@@ -42,8 +42,12 @@ async function main() {
       message_encoding: channel.messageEncoding,
       messages: 0,
     };
-    if (schema?.encoding === "ros2msg" && channel.messageEncoding === "cdr")
-      decoders.set(id, new MessageReader(parse(new TextDecoder().decode(schema.data), { ros2: true })));
+    if (schema?.encoding === "ros2msg" && channel.messageEncoding === "cdr") {
+      // A service's schema (request --- response) is not a message
+      // definition: its messages are counted, not decoded.
+      const text = new TextDecoder().decode(schema.data);
+      if (!/^---$/m.test(text)) decoders.set(id, new MessageReader(parse(text, { ros2: true })));
+    }
   }
   for await (const m of reader.readMessages()) {
     const channel = reader.channelsById.get(m.channelId);

@@ -1,0 +1,65 @@
+rosbag2_bagfile_information:
+  version: 4
+  storage_identifier: sqlite3
+  relative_file_paths:
+    - wbag_0.db3
+    - wbag_1.db3
+    - wbag_2.db3
+    - wbag_3.db3
+    - wbag_4.db3
+  duration:
+    nanoseconds: 411
+  starting_time:
+    nanoseconds_since_epoch: 2623
+  message_count: 6074
+  topics_with_message_count:
+    - topic_metadata:
+        name: HHH
+        type: std_msgs/msg/String
+        serialization_format: cdr
+        offered_qos_profiles: ""
+      message_count: 726
+    - topic_metadata:
+        name: GGG
+        type: std_msgs/msg/String
+        serialization_format: cdr
+        offered_qos_profiles: ""
+      message_count: 731
+    - topic_metadata:
+        name: FFF
+        type: std_msgs/msg/String
+        serialization_format: cdr
+        offered_qos_profiles: ""
+      message_count: 772
+    - topic_metadata:
+        name: EEE
+        type: std_msgs/msg/String
+        serialization_format: cdr
+        offered_qos_profiles: ""
+      message_count: 804
+    - topic_metadata:
+        name: CCC
+        type: std_msgs/msg/String
+        serialization_format: cdr
+        offered_qos_profiles: ""
+      message_count: 742
+    - topic_metadata:
+        name: DDD
+        type: std_msgs/msg/String
+        serialization_format: cdr
+        offered_qos_profiles: ""
+      message_count: 753
+    - topic_metadata:
+        name: BBB
+        type: std_msgs/msg/String
+        serialization_format: cdr
+        offered_qos_profiles: ""
+      message_count: 742
+    - topic_metadata:
+        name: AAA
+        type: std_msgs/msg/String
+        serialization_format: cdr
+        offered_qos_profiles: ""
+      message_count: 804
+  compression_format: ""
+  compression_mode: ""
