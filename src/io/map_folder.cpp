@@ -83,6 +83,16 @@ json rides_json(const std::vector<MapRide>& rides) {
   return out;
 }
 
+json elevator_floors_json(const std::vector<MapElevatorFloor>& floors) {
+  json out = json::array();
+  for (const MapElevatorFloor& f : floors)
+    out.push_back({{"floor", f.floor},
+                   {"ground_z_m", f.ground_z},
+                   {"served", f.served()},
+                   {"evidence", f.evidence}});
+  return out;
+}
+
 // A file's records: the array under `key` of an object whose `format` is `format`.
 json records_of(const json& file, const std::string& key, const std::string& format) {
   if (!file.is_object() || !file.contains(key) || !file.at(key).is_array())
@@ -159,6 +169,8 @@ json elevator_json(const MapElevator& e) {
           {"z_max_m", e.z_max},
           {"floors_served", e.floors_served},
           {"floor_ground_z_m", e.floor_z},
+          {"doors_yaw_deg", e.door_yaw_deg},
+          {"floors", elevator_floors_json(e.floors)},
           {"rides", rides_json(e.rides)}};
 }
 
@@ -263,6 +275,10 @@ MapFolder read_map_folder(const std::string& dir) {
     el.width_m = e.value("width_m", 0.0);
     el.depth_m = e.value("depth_m", 0.0);
     el.yaw_deg = e.value("yaw_deg", 0.0);
+    el.door_yaw_deg = e.value("doors_yaw_deg", std::vector<double>());
+    for (const json& f : e.value("floors", json::array()))
+      el.floors.push_back({f.at("floor").get<int>(), f.at("ground_z_m").get<double>(),
+                           f.at("evidence").get<std::string>()});
     for (const json& r : e.value("rides", json::array()))
       el.rides.push_back({r.at("t_start_s").get<double>(), r.at("t_end_s").get<double>(),
                           r.at("from_floor").get<int>(), r.at("to_floor").get<int>()});

@@ -15,6 +15,24 @@ double folded(double yaw) {
   return yaw - q * std::floor(yaw / q);
 }
 
+// The car's door side: the side of the footprint (yaw_deg and its right
+// angles) most of the directions the robot left or entered by are nearest
+// to (a robot may turn before it is 4 s out); sides with as many votes,
+// for a car with doors on two sides [deg].
+std::vector<double> door_sides(const std::vector<const RideObservation*>& rides, double yaw_deg) {
+  int votes[4] = {0, 0, 0, 0};
+  for (const RideObservation* r : rides)
+    for (const Eigen::Vector2d& d : r->doors) {
+      const double turn = std::atan2(d.y(), d.x()) * 180 / M_PI - yaw_deg;
+      ++votes[((static_cast<int>(std::lround(turn / 90)) % 4) + 4) % 4];
+    }
+  std::vector<double> out;
+  const int most = *std::max_element(votes, votes + 4);
+  for (int q = 0; q < 4; ++q)
+    if (most > 0 && votes[q] == most) out.push_back(std::remainder(yaw_deg + 90.0 * q, 360.0));
+  return out;
+}
+
 }  // namespace
 
 RideObservation observe_ride(const baro::Transition& ride, const std::vector<ScanRecord>& scans,
@@ -88,6 +106,7 @@ std::vector<io::MapElevator> group_elevators(const std::vector<RideObservation>&
     e.x = median(x), e.y = median(y);
     if (!w.empty())
       e.width_m = median(w), e.depth_m = median(d), e.yaw_deg = median(yaw) * 180 / M_PI;
+    e.door_yaw_deg = door_sides(g, e.yaw_deg);
     for (int f : floors) {
       const auto z = ground_z.find(f);
       if (z == ground_z.end()) continue;

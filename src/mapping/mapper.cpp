@@ -10,6 +10,7 @@
 #include "munes/core/statistics.hpp"
 #include "munes/mapping/floor_levels.hpp"
 #include "munes/mapping/graph_builder.hpp"
+#include "munes/mapping/landing_doors.hpp"
 #include "munes/mapping/map_assembly.hpp"
 #include "munes/mapping/map_objects.hpp"
 
@@ -439,6 +440,7 @@ MapResult Mapper::finish(bool use_pressure,
       f.stairs.push_back(stairs_object(t, scan_stamps, scan_poses, stairs++));
   }
   f.elevators = group_elevators(rides, ground_z, config_.same_shaft_m);
+  for (io::MapElevator& e : f.elevators) find_floors_served(e, ground_z, f.map);
   for (const io::MapElevator& e : f.elevators) {
     std::vector<Eigen::Vector2d> doors;
     for (const RideObservation& r : rides)

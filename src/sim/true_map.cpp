@@ -78,6 +78,11 @@ io::MapFolder TrueMapBuilder::finish(const SimulationResult& run) const {
     el.z_max = spec_.floor_z(e.floors.back());
     el.floors_served = e.floors;
     for (int f : e.floors) el.floor_z.push_back(spec_.floor_z(f));
+    for (int f = spec_.lowest_floor; f <= spec_.highest_floor(); ++f) {
+      const bool stops = std::find(e.floors.begin(), e.floors.end(), f) != e.floors.end();
+      el.floors.push_back({f, spec_.floor_z(f), stops ? "spec" : "no_doors"});
+    }
+    el.door_yaw_deg = {std::atan2(e.door_normal.y(), e.door_normal.x()) * 180 / M_PI};
     el.width_m = e.car.width();
     el.depth_m = e.car.depth();
     out.elevators.push_back(std::move(el));

@@ -181,6 +181,9 @@ NavigationMap rasterize_building(const sim::BuildingSpec& spec, const RasterOpti
           std::lround(c.y() / s) != map.elevators()[e].y)
         continue;
       map.set_elevator_id(static_cast<int>(e), layout.spec->name);
+      std::vector<int> stops;  // an express car passes the floors it does not serve
+      for (int f : layout.floors) stops.push_back(f - spec.lowest_floor);
+      map.set_floors_served(static_cast<int>(e), stops);
       const int initial = layout.spec->initial_floor - spec.lowest_floor;
       const auto& served = map.elevators()[e].floors_served;
       if (std::find(served.begin(), served.end(), initial) != served.end())

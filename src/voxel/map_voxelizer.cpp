@@ -314,20 +314,23 @@ NavigationMap voxelize_map_folder(const io::MapFolder& folder, const MapVoxelize
   }
 
   // Elevator shafts: the voxel column at the car centre, no floor voxels in it.
+  // The column spans the floors served; an express car passes those between it does not serve.
   struct Shaft {
     const io::MapElevator* spec;
     int x, y, z_min, z_max;
+    std::vector<int> stops;  ///< indices into levels
   };
   std::vector<Shaft> shafts;
   for (const io::MapElevator& e : folder.elevators) {
-    std::vector<int> zs;
+    std::vector<int> stops, zs;
     for (int label : e.floors_served)
-      for (const Level& l : levels)
-        if (l.label == label) zs.push_back(l.zi);
+      for (std::size_t k = 0; k < levels.size(); ++k)
+        if (levels[k].label == label)
+          stops.push_back(static_cast<int>(k)), zs.push_back(levels[k].zi);
     if (zs.size() < 2) continue;  // serves fewer than two mapped floors
     const VoxelIndex c = cell(e.x, e.y, 0);
     shafts.push_back({&e, c.x, c.y, *std::min_element(zs.begin(), zs.end()),
-                      *std::max_element(zs.begin(), zs.end())});
+                      *std::max_element(zs.begin(), zs.end()), stops});
   }
   auto in_shaft = [&](VoxelIndex v) {
     return std::any_of(shafts.begin(), shafts.end(), [&](const Shaft& sh) {
@@ -378,15 +381,16 @@ NavigationMap voxelize_map_folder(const io::MapFolder& folder, const MapVoxelize
       add(v, VoxelKind::kStairs);
   }
 
-  // Elevators: the vertical run; a floor the robot never boarded at gets a
-  // short bridge from the shaft along the door direction seen on other floors.
+  // Elevators: the vertical run; a floor served that the robot never boarded
+  // at gets a short bridge from the shaft out through its doors (the side
+  // the rides went through, else where other floors touch the shaft).
   for (const Shaft& sh : shafts) {
     for (int z = sh.z_min; z <= sh.z_max; ++z)
       voxels.push_back({{sh.x, sh.y, z}, VoxelKind::kElevator});
     Eigen::Vector2d door = Eigen::Vector2d::Zero();
     std::vector<int> unreached;
-    for (const Level& l : levels) {
-      if (l.zi < sh.z_min || l.zi > sh.z_max) continue;
+    for (int k : sh.stops) {
+      const Level& l = levels[static_cast<std::size_t>(k)];
       bool reached = false;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
@@ -394,14 +398,24 @@ NavigationMap voxelize_map_folder(const io::MapFolder& folder, const MapVoxelize
             door += Eigen::Vector2d(dx, dy), reached = true;
       if (!reached) unreached.push_back(l.zi);
     }
+    if (!sh.spec->door_yaw_deg.empty()) {  // the side the rides went through
+      const double yaw = sh.spec->door_yaw_deg.front() * M_PI / 180;
+      door = {std::cos(yaw), std::sin(yaw)};
+    }
     if (door.norm() < 1e-9) continue;  // no floor touches the shaft anywhere
     door.normalize();
-    for (int zi : unreached)
+    // Out to the first floor voxel the map had (half-voxel steps: a cell
+    // the bridge itself laid is passed, not taken for the floor).
+    for (int zi : unreached) {
+      VoxelHashMap bridge;
       for (double d = s / 2; d <= 3.0; d += s / 2) {
         const VoxelIndex v = cell(sh.x * s + d * door.x(), sh.y * s + d * door.y(), zi);
+        if (bridge.contains(v) || in_shaft(v)) continue;
         if (taken.contains(v)) break;
         add(v, VoxelKind::kFloor);
+        bridge.insert(v, 1);
       }
+    }
   }
 
   NavigationMap map = NavigationMap::from_voxels(voxels, {s, s, sz});
@@ -412,7 +426,8 @@ NavigationMap voxelize_map_folder(const io::MapFolder& folder, const MapVoxelize
   for (std::size_t e = 0; e < map.elevators().size(); ++e)
     for (const Shaft& sh : shafts)
       if (sh.x == map.elevators()[e].x && sh.y == map.elevators()[e].y)
-        map.set_elevator_id(static_cast<int>(e), sh.spec->id);
+        map.set_elevator_id(static_cast<int>(e), sh.spec->id),
+            map.set_floors_served(static_cast<int>(e), sh.stops);
   return map;
 }
 

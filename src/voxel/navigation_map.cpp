@@ -98,6 +98,27 @@ void NavigationMap::set_current_floor(int e, int floor) {
   elevator.current_floor = floor;
 }
 
+void NavigationMap::set_floors_served(int e, const std::vector<int>& floors) {
+  Elevator& elevator = elevators_.at(static_cast<std::size_t>(e));
+  std::vector<int> served = floors;
+  std::sort(served.begin(), served.end());
+  served.erase(std::unique(served.begin(), served.end()), served.end());
+  if (served.size() < 2)
+    throw InputError("elevator " + elevator.id + " must serve at least two floors");
+  std::vector<int> stops;
+  for (int f : served) {
+    if (f < 0 || f >= floor_count() || floor_z(f) < elevator.z_min || floor_z(f) > elevator.z_max)
+      throw InputError("elevator " + elevator.id + " does not reach floor index " +
+                       std::to_string(f));
+    stops.push_back(floor_z(f));
+  }
+  elevator.floors_served = std::move(served);
+  elevator.stop_z = std::move(stops);
+  const auto& s = elevator.floors_served;
+  if (std::find(s.begin(), s.end(), elevator.current_floor) == s.end())
+    elevator.current_floor = s.front();
+}
+
 VoxelIndex NavigationMap::index_on_floor(int f, double x, double y) const {
   return {static_cast<int>(std::lround(x / size_.x)), static_cast<int>(std::lround(y / size_.y)),
           floor_z(f)};

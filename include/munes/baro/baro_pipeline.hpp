@@ -14,8 +14,8 @@ struct BaroOptions {
   FloorTrackerParams tracker;
   FloorMethod method =
       FloorMethod::kPlateau;  ///< floor tracker: plateau, or threshold (the paper's rule)
-  FloorTable known_floors;  ///< empty: floors are found as they come
-  int start_floor = 0;      ///< label of the floor the recording starts on
+  FloorTable known_floors;    ///< empty: floors are found as they come
+  int start_floor = 0;        ///< label of the floor the recording starts on
   /// Per-scan LiDAR cues (transit::ScanCueTracker); empty: the barometer alone tells the kind.
   std::vector<transit::ScanCue> scan_cues;
   transit::ScanCueConfig scan_cue_config;

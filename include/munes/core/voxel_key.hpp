@@ -8,8 +8,7 @@ namespace munes {
 
 inline std::uint64_t voxel_key(double x, double y, double z, double size) {
   auto axis = [size](double v) {
-    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / size)) +
-                                      (1 << 20)) &
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / size)) + (1 << 20)) &
            0x1FFFFF;
   };
   return axis(x) | (axis(y) << 21) | (axis(z) << 42);

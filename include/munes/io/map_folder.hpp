@@ -9,9 +9,9 @@
 //   keyframes.tum         the keyframes' sensor poses
 //   transitions.json      {format, transitions: [{t_start_s, t_end_s, from_floor, to_floor, dz_m,
 //   kind}]} elevators.json        {format, frame, elevators: [{id, x_m, y_m, ..., floors_served,
-//   rides}]} stairs.json           {format, frame, stairs: [{id, x_min_m, ..., floors, t_start_s,
-//   t_end_s}]} floors.json           {format, floors: [{index, altitude_m, ground_z_m, keyframes,
-//   tilt_deg}]},
+//   doors_yaw_deg, floors: [{floor, ground_z_m, served, evidence}], rides}]} stairs.json {format,
+//   frame, stairs: [{id, x_min_m, ..., floors, t_start_s, t_end_s}]} floors.json           {format,
+//   floors: [{index, altitude_m, ground_z_m, keyframes, tilt_deg}]},
 //                         altitude_m relative to the start floor (what `munes baro --floors` reads)
 //   loops.json            {format, loops: [{t_query_s, t_match_s, distance, fitness, rms_m,
 //                         yaw_deg, correction_m, accepted, reason}]}: every loop candidate
@@ -47,6 +47,19 @@ struct MapRide {
   int from_floor = 0, to_floor = 0;
 };
 
+/// How the map knows whether a lift stops at a floor.
+///   ride      the robot rode the car from or to it
+///   doors     landing doors seen in the shaft's door-side wall at its height
+///   no_doors  that wall seen whole, without doors: the car passes (an express lift)
+///   not_seen  the robot never saw that wall on this floor: not served, as far as the map knows
+///   spec      the building's spec (the simulator's map at the true poses)
+struct MapElevatorFloor {
+  int floor = 0;
+  double ground_z = 0;  ///< [m]
+  std::string evidence;
+  bool served() const { return evidence == "ride" || evidence == "doors" || evidence == "spec"; }
+};
+
 struct MapElevator {
   std::string id;
   double x = 0, y = 0;          ///< car centre [m]
@@ -56,6 +69,11 @@ struct MapElevator {
   /// The car's footprint: width along the yaw direction, depth across [m]; 0 unknown.
   double width_m = 0, depth_m = 0, yaw_deg = 0;
   std::vector<MapRide> rides;
+  /// Directions from the car centre out through its doors (map frame) [deg].
+  std::vector<double> door_yaw_deg;
+  /// Every floor of the map with what is known of a stop there (ascending);
+  /// floors_served and floor_z are those served. Empty: floors_served alone.
+  std::vector<MapElevatorFloor> floors;
 };
 
 struct MapStairs {

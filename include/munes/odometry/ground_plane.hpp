@@ -14,14 +14,14 @@
 namespace munes::odometry {
 
 struct GroundPlaneConfig {
-  double min_distance = 1.0;   ///< horizontal distance of candidate points [m]
-  double max_distance = 12.0;  ///< beyond it the floor is a few sparse rings [m]
-  double min_height = 0.2;     ///< below the sensor [m]
-  double max_height = 3.0;     ///< below the sensor at most [m]
-  double bin = 0.05;       ///< height histogram bin [m]
-  double band = 0.15;      ///< first selection around the histogram's mode [m]
-  double inlier = 0.04;    ///< refit with the points this close to the plane [m]
-  double max_rms = 0.015;  ///< of the inliers [m]
+  double min_distance = 1.0;     ///< horizontal distance of candidate points [m]
+  double max_distance = 12.0;    ///< beyond it the floor is a few sparse rings [m]
+  double min_height = 0.2;       ///< below the sensor [m]
+  double max_height = 3.0;       ///< below the sensor at most [m]
+  double bin = 0.05;             ///< height histogram bin [m]
+  double band = 0.15;            ///< first selection around the histogram's mode [m]
+  double inlier = 0.04;          ///< refit with the points this close to the plane [m]
+  double max_rms = 0.015;        ///< of the inliers [m]
   std::size_t min_points = 150;  ///< inliers a plane needs
   /// Least spread (square root of the middle eigenvalue) [m]: a floor seen
   /// over several rings, not one tread or one ring's arc. Smaller patches

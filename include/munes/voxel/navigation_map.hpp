@@ -31,7 +31,8 @@ struct VoxelSize {
 };
 
 /// One elevator: a vertical run of elevator voxels at shaft index (x, y) whose
-/// car stops at every floor level the run spans.
+/// car stops at every floor level the run spans (from_voxels), or at those
+/// set_floors_served names.
 struct Elevator {
   std::string id;  // E0, E1, ... in ascending (x, y)
   int x = 0;
@@ -74,6 +75,10 @@ class NavigationMap {
   /// Sets where the car of elevator e waits; throws InputError when it does not serve floor.
   void set_current_floor(int e, int floor);
   void set_elevator_id(int e, std::string id) { elevators_.at(e).id = std::move(id); }
+  /// The floors (indices) elevator e stops at, of those its run spans: an
+  /// express car passes the others. Throws InputError on a floor outside the
+  /// run or fewer than two; the car waits at the lowest stop when its floor is not one.
+  void set_floors_served(int e, const std::vector<int>& floors);
 
   Eigen::Vector3d position(VoxelIndex index) const {
     return {index.x * size_.x, index.y * size_.y, index.z * size_.z};
