@@ -229,3 +229,23 @@ TEST(RouteCheck, BadInputIsOneLineWithCodeTwo) {
     EXPECT_EQ(r.out, "munes: error: " + c.message + "\n") << c.args;
   }
 }
+
+TEST(RouteCheck, EvalMapChecksTheRoutesOfEachRunsMap) {
+  // A ride between building1's two floors: its map knows the lift it rode
+  // (both floors' doors), so every route between the places it stood on
+  // takes that lift about as fast as the building's.
+  const test::CliRun r = test::run_cli(
+      "eval map -q --json --routes --buildings building1 --scenarios elevator --seeds 1 "
+      "--azimuth-step 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json routes = nlohmann::json::parse(r.out)["runs"][0]["routes"];
+  const int planned = routes["routes_planned"].get<int>();
+  EXPECT_GT(planned, 0);
+  EXPECT_EQ(planned % 8, 0) << "pairs on two floors, both ways, four variants";
+  EXPECT_EQ(routes["routes_found"].get<int>(), planned);
+  EXPECT_EQ(routes["routes_within"].get<int>(), planned);
+  EXPECT_LE(routes["worst_ratio"].get<double>(), 1.10);
+  EXPECT_GE(routes["best_ratio"].get<double>(), 0.98);
+  EXPECT_NE(routes["worst"].get<std::string>().find("map elevator"), std::string::npos) << routes;
+  EXPECT_TRUE(routes["error"].is_null());
+}

@@ -201,7 +201,8 @@ struct EvalMapOptions {
   unsigned long long first_seed = 1;
   double azimuth_step_deg = 0.2;
   std::vector<double> mount{0, 0, 0.75, 0, 0, 0};
-  bool loops = true;  ///< loop closure (--no-loops or the config turns it off)
+  bool loops = true;    ///< loop closure (--no-loops or the config turns it off)
+  bool routes = false;  ///< also the route check of each run's map (eval::map_route_metrics)
   bool json = false;
   bool quiet = false;
   config::Parameters params;

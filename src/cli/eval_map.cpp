@@ -53,6 +53,28 @@ nlohmann::json detector_json(const eval::DetectorMetrics& d) {
           {"loops_by_source", sources}};
 }
 
+// "routes 750/768 within 1.10x (760 found), worst 1.62: ..."
+std::string routes_text(const eval::MapRouteMetrics& r) {
+  if (!r.error.empty()) return "routes: no navigation map: " + r.error;
+  if (r.planned == 0) return "routes: one floor, none to plan";
+  char b[128];
+  std::snprintf(b, sizeof b, "routes %d/%zu within %.2fx (%d found), worst %.3f: ", r.within,
+                r.planned, r.tolerance_ratio, r.found, r.worst_ratio);
+  return b + r.worst;
+}
+
+nlohmann::json routes_json(const eval::MapRouteMetrics& r) {
+  if (!r.checked) return nullptr;
+  return {{"routes_planned", r.planned},
+          {"routes_found", r.found},
+          {"routes_within", r.within},
+          {"tolerance_ratio", r.tolerance_ratio},
+          {"worst_ratio", number(r.worst_ratio)},
+          {"best_ratio", number(r.best_ratio)},
+          {"worst", r.worst},
+          {"error", r.error.empty() ? nlohmann::json() : nlohmann::json(r.error)}};
+}
+
 void print_progress(const eval::MappingRunMetrics& m) {
   if (m.munes.loops_closed)
     std::fprintf(stderr, "%s %s seed %llu: ATE %.3f m with loops, %.3f m without; %s\n",
@@ -67,6 +89,9 @@ void print_progress(const eval::MappingRunMetrics& m) {
       m.munes.elevation_error_m, m.lidar_only.elevation_error_m, m.munes.ate_m, m.lidar_only.ate_m,
       m.munes.floors, m.munes.floors_match ? "" : " (labels wrong)", m.munes.max_tilt_deg,
       m.munes.max_ground_std_m, m.munes.loops.accepted, m.munes.loops.false_accepted, m.wall_s);
+  if (m.routes.checked)
+    std::fprintf(stderr, "%s %s seed %llu: %s\n", m.building.c_str(), m.scenario.c_str(),
+                 static_cast<unsigned long long>(m.seed), routes_text(m.routes).c_str());
 }
 
 nlohmann::json run_json(const eval::MappingRunMetrics& r) {
@@ -91,6 +116,7 @@ nlohmann::json run_json(const eval::MappingRunMetrics& r) {
           {"munes", metrics(r.munes)},
           {"lidar_only", metrics(r.lidar_only)},
           {"ate_without_loops_m", number(r.ate_without_loops_m)},
+          {"routes", routes_json(r.routes)},
           {"wall_s", r.wall_s}};
 }
 
@@ -132,6 +158,32 @@ nlohmann::json summary_json(const LoopSummary& s) {
                    {"ate_worst_without_loops_m", s.worst_ate_without_loops_m}};
   j.update(detector_json(s.loops));
   return j;
+}
+
+// Per building and scenario, the runs' routes: within the tolerance of all
+// planned, and the worst run's worst route.
+void print_route_summaries(const EvalMapOptions& o,
+                           const std::vector<eval::MappingRunMetrics>& runs) {
+  for (const std::string& b : o.buildings)
+    for (const std::string& sc : o.scenarios) {
+      std::size_t planned = 0;
+      int within = 0, failed = 0;
+      const eval::MappingRunMetrics* worst = nullptr;
+      for (const auto& r : runs) {
+        if (r.building != b || r.scenario != sc) continue;
+        planned += r.routes.planned, within += r.routes.within;
+        failed += !r.routes.error.empty();
+        if (r.routes.planned && (!worst || !(r.routes.worst_ratio <= worst->routes.worst_ratio)))
+          worst = &r;
+      }
+      std::printf(
+          "%s %s: routes %d/%zu within 1.10x of the building's (%.1f %%)%s\n", b.c_str(),
+          sc.c_str(), within, planned, planned ? 100.0 * within / planned : 0.0,
+          failed ? (", " + std::to_string(failed) + " maps without a navigation map").c_str() : "");
+      if (worst)
+        std::printf("  worst: seed %llu, %s\n", static_cast<unsigned long long>(worst->seed),
+                    routes_text(worst->routes).c_str());
+    }
 }
 
 struct PaperRow {
@@ -277,6 +329,9 @@ int run_eval_map(const EvalMapOptions& o) {
   options.mount = mount_from_option(o.mount);
   options.mapping = o.params.mapping;
   options.mapping.loops.enabled = o.loops;
+  options.check_routes = o.routes;
+  options.routes.navigation = o.params.navigation;
+  options.routes.planner = o.params.planner;
   if (!o.quiet) options.on_run = print_progress;
   const std::vector<eval::MappingRunMetrics> runs = eval::evaluate_mapping(options);
   const std::vector<LoopSummary> summaries = loop_summaries(o.buildings, runs);
@@ -323,6 +378,7 @@ int run_eval_map(const EvalMapOptions& o) {
       "/ max; floor alt: worst |mapped - true| floor altitude (* some run's floor labels "
       "wrong); tilt: worst angle between two floors; ground std: worst floor's spread\n");
   for (const LoopSummary& s : summaries) print_summary(stdout, s);
+  if (o.routes) print_route_summaries(o, runs);
   if (!summaries.empty())
     std::printf(
         "revisits: stretches of 3 s or more back within 2 m of a place of the floor left 30 s or "

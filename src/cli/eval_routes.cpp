@@ -21,15 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string place_label(const eval::RoutePlace& p) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%d:%.2f,%.2f", p.floor, p.x_m, p.y_m);
-  return buffer;
-}
-
 std::string case_label(const eval::RouteCheck& c, int i) {
   const eval::RouteCase& k = c.cases[i];
-  return place_label(c.places[k.from]) + " -> " + place_label(c.places[k.to]) + ", " +
+  return eval::to_string(c.places[k.from]) + " -> " + eval::to_string(c.places[k.to]) + ", " +
          eval::to_string(k.variant);
 }
 
@@ -63,8 +57,8 @@ json route_case_json(const eval::RouteCheck& c, const eval::MapRoutes& m, int i)
   if (i < 0) return nullptr;
   const eval::RouteCase& k = c.cases[i];
   const eval::PlannedRoute &r = m.routes[i], &ref = c.building[i];
-  return {{"from", place_label(c.places[k.from])},
-          {"to", place_label(c.places[k.to])},
+  return {{"from", eval::to_string(c.places[k.from])},
+          {"to", eval::to_string(c.places[k.to])},
           {"from_place", k.from},
           {"to_place", k.to},
           {"variant", eval::to_string(k.variant)},
@@ -127,9 +121,9 @@ void print_check(const EvalRoutesOptions& o, const std::string& building, const 
       c.places.size() - stays);
   for (const eval::RoutePlace& p : c.places)
     if (p.stay_s > 0)
-      std::printf("  %-16s stood %.1f s\n", place_label(p).c_str(), p.stay_s);
+      std::printf("  %-16s stood %.1f s\n", eval::to_string(p).c_str(), p.stay_s);
     else
-      std::printf("  %-16s walked past\n", place_label(p).c_str());
+      std::printf("  %-16s walked past\n", eval::to_string(p).c_str());
   std::printf(
       "routes: %zu (pairs on two floors, both ways; defaults, no-stairs, cars-at-start, "
       "cars-at-goal); %d the building cannot plan, left out\n",

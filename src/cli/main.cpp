@@ -312,6 +312,9 @@ int main(int argc, char** argv) {
       "--no-loops", [&] { eval_map.loops = false; },
       "no loop closure (on by default: by position and Scan Context per floor)");
   emap->add_flag("--loops", eval_map.loops, "loop closure, the default (kept for scripts)");
+  emap->add_flag("--routes", eval_map.routes,
+                 "also plan between the places each run stood on, on its map and on the building "
+                 "(defaults, no stairs, cars on either floor), as `munes eval routes` does");
   emap->add_flag("--json", eval_map.json, "print JSON (every run)");
   emap->add_flag("-q,--quiet", eval_map.quiet, "no progress lines");
   add_config(emap);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 
 #include "munes/eval/trajectory_metrics.hpp"
 #include "munes/mapping/map_assembly.hpp"
@@ -163,7 +164,13 @@ std::vector<MappingRunMetrics> evaluate_mapping(const MappingEvaluationOptions& 
         m.duration_s = run.motion.duration;
         m.scans = run.scans;
         const auto t = std::chrono::steady_clock::now();
-        m.munes = map_metrics(mapper.finish(true), spec, run, job.scenario);
+        // The metrics hold in any frame; the routes are planned in the building's.
+        std::optional<Eigen::Isometry3d> frame = o.mapping.first_pose;
+        if (o.check_routes && !run.ground_truth.empty())
+          frame = run.ground_truth.front().isometry();
+        const mapping::MapResult mapped = mapper.finish(true, frame);
+        m.munes = map_metrics(mapped, spec, run, job.scenario);
+        if (o.check_routes) m.routes = map_route_metrics(mapped.folder, spec, run, o.routes);
         m.lidar_only = map_metrics(mapper.finish(false), spec, run, job.scenario);
         m.wall_s =
             wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -207,6 +208,12 @@ std::vector<RoutePlace> choose_places(const Trajectory& truth,
     places.insert(places.end(), on.begin(), on.end());
   }
   return places;
+}
+
+std::string to_string(const RoutePlace& p) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%d:%.2f,%.2f", p.floor, p.x_m, p.y_m);
+  return b;
 }
 
 const char* to_string(RouteVariant v) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "munes/eval/loop_evaluation.hpp"
+#include "munes/eval/map_route_metrics.hpp"
 #include "munes/mapping/mapper.hpp"
 #include "munes/sim/simulate.hpp"
 
@@ -45,6 +46,7 @@ struct MappingRunMetrics {
   double wall_s = 0;      ///< mapping (both maps), without the simulation
   /// With loop closure on: the ATE of the same run's map without it [m]; NaN otherwise.
   double ate_without_loops_m = std::numeric_limits<double>::quiet_NaN();
+  MapRouteMetrics routes;  ///< the map's routes against the building's, when checked
 };
 
 /// Metrics of a map (`result`, map frame anywhere) against a simulated run.
@@ -59,6 +61,10 @@ struct MappingEvaluationOptions {
   double azimuth_step_deg = 0.2;
   Eigen::Isometry3d mount = Eigen::Translation3d(0, 0, 0.75) * Eigen::Isometry3d::Identity();
   mapping::MappingConfig mapping;
+  /// Also plan between the places each run stood on, on its map and on the
+  /// building (the map is then made in the building's frame).
+  bool check_routes = false;
+  MapRouteOptions routes;
   /// Called after each run (from the thread that ran it, one at a time).
   std::function<void(const MappingRunMetrics&)> on_run;
 };

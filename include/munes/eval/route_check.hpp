@@ -33,6 +33,9 @@ struct RoutePlace {
   double stay_s = 0;  ///< how long it stood there; 0: a point of its walked path
 };
 
+/// "F:x,y" with centimetres, as `munes plan` takes a place.
+std::string to_string(const RoutePlace& place);
+
 /// How places are chosen on each floor: the middles of the longest stays
 /// (the sensor within `still_radius_m` of where it stopped for at least
 /// `min_stay_s`), longest first, each at least `min_spacing_m` from the
