@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "munes/core/statistics.hpp"
@@ -65,16 +66,19 @@ RideObservation observe_ride(const baro::Transition& ride, const std::vector<Sca
       if (std::abs(scans[s].stamp - mid) < std::abs(scans[best].stamp - mid)) best = s;
     if (!poses.empty()) o.centre = poses[best].translation().head<2>();
   }
-  // The doors: where the robot was a few seconds before the ride and after it.
-  constexpr double kDoorLookS = 4.0;
-  for (double t : {ride.t_start - kDoorLookS, ride.t_end + kDoorLookS}) {
-    std::size_t best = 0;
-    for (std::size_t s = 0; s < scans.size(); ++s)
-      if (std::abs(scans[s].stamp - t) < std::abs(scans[best].stamp - t)) best = s;
-    if (poses.empty()) break;
-    const Eigen::Vector2d away = poses[best].translation().head<2>() - o.centre;
-    if (away.norm() > 0.3) o.doors.push_back(away.normalized());
+  // The doors: where the robot crossed out of the car's footprint, the last
+  // time before the ride and the first after it (farther on it may turn).
+  const double leave = (o.width_m > 0 ? 0.5 * std::hypot(o.width_m, o.depth_m) : 1.0) + 0.3;
+  auto outside = [&](std::size_t s) {
+    return (poses[s].translation().head<2>() - o.centre).norm() > leave;
+  };
+  std::optional<std::size_t> before, after;
+  for (std::size_t s = 0; s < scans.size() && s < poses.size(); ++s) {
+    if (scans[s].stamp < ride.t_start && outside(s)) before = s;
+    if (scans[s].stamp > ride.t_end && outside(s) && !after) after = s;
   }
+  for (const auto& s : {before, after})
+    if (s) o.doors.push_back((poses[*s].translation().head<2>() - o.centre).normalized());
   return o;
 }
 

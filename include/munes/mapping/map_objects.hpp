@@ -16,7 +16,8 @@ struct RideObservation {
   io::MapRide ride;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< car centre [m]
   double yaw = 0, width_m = 0, depth_m = 0;          ///< 0 size: walls not seen
-  /// Unit directions (map frame) from the centre to the robot before and after.
+  /// Unit directions (map frame) from the centre to where the robot crossed
+  /// out of the footprint, the last time before the ride and the first after.
   std::vector<Eigen::Vector2d> doors;
 };
 
