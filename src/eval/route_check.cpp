@@ -135,7 +135,7 @@ class MapPlanner {
     if (from < 0 || to < 0) return r;
     planning::Planner& planner =
         c.variant == RouteVariant::kNoStairs ? *without_stairs_ : *with_stairs_;
-    planning::CarFloors cars = planner.map_cars();
+    planning::CarFloors cars = waiting_.empty() ? planner.map_cars() : waiting_;
     if (c.variant == RouteVariant::kCarsAtStart || c.variant == RouteVariant::kCarsAtGoal) {
       const int floor = places_[c.variant == RouteVariant::kCarsAtStart ? c.from : c.to].floor -
                         map_.lowest_floor();
@@ -154,6 +154,25 @@ class MapPlanner {
     return r;
   }
 
+  /// Each car waits where the car of `building` in the same shaft (centres
+  /// within a metre) waits, when it serves that floor: a map cannot know
+  /// where a car is, and the routes are to compare like with like.
+  void wait_as(const voxel::NavigationMap& building) {
+    waiting_ = with_stairs_->map_cars();
+    for (std::size_t e = 0; e < map_.elevators().size(); ++e) {
+      const voxel::Elevator& car = map_.elevators()[e];
+      const Eigen::Vector3d at = map_.position({car.x, car.y, 0});
+      for (const voxel::Elevator& b : building.elevators()) {
+        const Eigen::Vector3d there = building.position({b.x, b.y, 0});
+        if ((at - there).head<2>().norm() > 1.0) continue;
+        const int floor = b.current_floor + building.lowest_floor() - map_.lowest_floor();
+        if (std::find(car.floors_served.begin(), car.floors_served.end(), floor) !=
+            car.floors_served.end())
+          waiting_[e] = floor;
+      }
+    }
+  }
+
   int moved = 0, off_map = 0;
 
  private:
@@ -161,6 +180,7 @@ class MapPlanner {
   const std::vector<RoutePlace>& places_;
   std::unique_ptr<planning::Planner> with_stairs_, without_stairs_;
   std::vector<int> nodes_;
+  planning::CarFloors waiting_;  ///< the cars' floors for the defaults; empty: the map's
 };
 
 }  // namespace
@@ -260,6 +280,7 @@ RouteCheck check_routes(
     MapRoutes m;
     m.name = name;
     MapPlanner planner(*map, out.places, options);
+    planner.wait_as(building);
     m.places_moved = planner.moved;
     m.places_off_map = planner.off_map;
     for (std::size_t i = 0; i < out.cases.size(); ++i) {

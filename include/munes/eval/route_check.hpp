@@ -110,8 +110,10 @@ struct RouteCheck {
 };
 
 /// Plans every case on the building and on each named map. The cars wait
-/// where each map keeps them (kDefaults, kNoStairs) or, every car that serves
-/// it, on the start (kCarsAtStart) or goal floor (kCarsAtGoal). Throws
+/// where the building's cars wait (kDefaults, kNoStairs: a map's car where
+/// the building's car in the same shaft waits, when it serves that floor, as
+/// the map cannot know it) or, every car that serves it, on the start
+/// (kCarsAtStart) or goal floor (kCarsAtGoal). Throws
 /// InputError on an invalid planner config.
 RouteCheck check_routes(
     const voxel::NavigationMap& building,
