@@ -55,12 +55,16 @@ TEST(LandingDoors, ADoorInTheWallIsSeenAFlatWallIsNoStopAndNoWallIsUnknown) {
   add_landing(points, kStorey, 2, 2, 2);              // the wall without a door
   add_car_inside(points, kStorey);                    // ... and the car passing behind it
   add_landing(points, 2 * kStorey, -0.5, 0.5, -0.1);  // a door seen askew: part of its leaf
+  add_landing(points, 4 * kStorey, -0.5, 0.5, -1);    // a door whose leaf no scan saw
+  add_landing(points, 5 * kStorey, -0.5, -0.2, -1);   // a gap narrower than a door
   const io::MapElevator e = car();
   const Eigen::Vector2d north(0, 1), east(1, 0);
   EXPECT_EQ(mapping::landing_evidence(e, north, 0, points), "doors");
   EXPECT_EQ(mapping::landing_evidence(e, north, kStorey, points), "no_doors");
   EXPECT_EQ(mapping::landing_evidence(e, north, 2 * kStorey, points), "doors");
   EXPECT_EQ(mapping::landing_evidence(e, north, 3 * kStorey, points), "not_seen");
+  EXPECT_EQ(mapping::landing_evidence(e, north, 4 * kStorey, points), "doors");
+  EXPECT_EQ(mapping::landing_evidence(e, north, 5 * kStorey, points), "no_doors");
   // The side without doors shows no wall here at all.
   EXPECT_EQ(mapping::landing_evidence(e, east, 0, points), "not_seen");
   // Without the car's footprint there is no wall to look at.

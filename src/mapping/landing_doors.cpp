@@ -74,21 +74,21 @@ std::string landing_evidence(const io::MapElevator& e, const Eigen::Vector2d& do
                                                                    : Column::kWall;
   }
   // A door: a run of columns set back or unseen, at least a door wide, with
-  // the wall on both sides of it and a third of it seen set back (seen
-  // askew, the reveal hides the rest of a recess).
-  constexpr int kSeenBackShare = 3;
+  // the wall's face on both sides of it. Seen askew, the reveal hides part
+  // or all of a recess, and through an open door the rays go on into the
+  // car; the face of a wall without doors shows across its whole width.
   const int min_run = static_cast<int>(std::ceil(r.min_door_width_m / r.bin_m - 1e-9));
   for (int b = 0; b < bins;) {
     if (columns[b] != Column::kBehind && columns[b] != Column::kUnseen) {
       ++b;
       continue;
     }
-    int end = b, behind = 0;
+    int end = b;
     while (end < bins && (columns[end] == Column::kBehind || columns[end] == Column::kUnseen))
-      behind += columns[end++] == Column::kBehind;
+      ++end;
     const bool walled =
         b > 0 && end < bins && columns[b - 1] == Column::kWall && columns[end] == Column::kWall;
-    if (walled && end - b >= min_run && kSeenBackShare * behind >= end - b) return "doors";
+    if (walled && end - b >= min_run) return "doors";
     b = end;
   }
   return "no_doors";
