@@ -156,16 +156,17 @@ TEST(MapVoxelizer, TheFlightsStaySeparateWhateverTheGridsPhase) {
   // the map by centimetres took the route from the lift to the stairs). Up
   // both flights and across the landing is at least 8 m: two runs of 3.0 m
   // and the landing's 1.35 m horizontally, 3.64 m up.
-  // Some phases lose the flights' connection altogether (issue 35): those
-  // are counted, not planned.
+  // And on every phase, half a voxel's shift included, the flights connect
+  // the floors (issue 35).
   int planned = 0;
-  for (double dx = 0; dx < 0.5; dx += 0.1) {
+  for (double dx = 0; dx < 0.499; dx += 0.05) {
     const voxel::NavigationMap map = voxel::voxelize_map_folder(shifted_without_lifts(dx));
     planning::Planner planner(map, {});
     planning::Leg leg;
     try {
       leg = planner.plan({1, 2.33 + dx, 6.9}, {2, 2.30 + dx, 6.9}, planner.map_cars());
-    } catch (const planning::NoRouteError&) {
+    } catch (const planning::NoRouteError& e) {
+      ADD_FAILURE() << "grid moved " << dx << " m: " << e.what();
       continue;
     }
     ++planned;
@@ -174,7 +175,7 @@ TEST(MapVoxelizer, TheFlightsStaySeparateWhateverTheGridsPhase) {
       if (s.mode == planning::MoveMode::kStairs) stairs += s.length_m;
     EXPECT_GE(stairs, 8.0) << "grid moved " << dx << " m";
   }
-  EXPECT_GE(planned, 3);
+  EXPECT_EQ(planned, 10);
 }
 
 namespace {
