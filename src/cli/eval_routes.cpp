@@ -21,12 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string case_label(const eval::RouteCheck& c, int i) {
-  const eval::RouteCase& k = c.cases[i];
-  return eval::to_string(c.places[k.from]) + " -> " + eval::to_string(c.places[k.to]) + ", " +
-         eval::to_string(k.variant);
-}
-
 double share_percent(int part, std::size_t whole) {
   return whole ? 100.0 * part / static_cast<double>(whole) : 0.0;
 }
@@ -135,8 +129,8 @@ void print_check(const EvalRoutesOptions& o, const std::string& building, const 
     if (m.worst_case >= 0) {
       const eval::PlannedRoute &w = m.routes[m.worst_case], &ref = c.building[m.worst_case];
       std::printf("  ratio %.3f to %.3f; worst %s: %s %.1f s, the building %s %.1f s\n",
-                  m.best_ratio, m.worst_ratio, case_label(c, m.worst_case).c_str(), w.means.c_str(),
-                  w.time_s, ref.means.c_str(), ref.time_s);
+                  m.best_ratio, m.worst_ratio, eval::case_label(c, m.worst_case).c_str(),
+                  w.means.c_str(), w.time_s, ref.means.c_str(), ref.time_s);
     }
     std::string means;
     for (const auto& [key, count] : m.means)

@@ -10,15 +10,14 @@
 namespace munes::eval {
 namespace {
 
+// "F:x,y -> F:x,y, variant: map MEANS T s, building MEANS T s"
 std::string case_text(const RouteCheck& c, const MapRoutes& m, int i) {
-  const RouteCase& k = c.cases[static_cast<std::size_t>(i)];
   const PlannedRoute &map = m.routes[static_cast<std::size_t>(i)],
                      &building = c.building[static_cast<std::size_t>(i)];
   char b[160];
-  std::snprintf(b, sizeof b, ", %s: map %s %.1f s, building %s %.1f s", to_string(k.variant),
-                map.means.c_str(), map.time_s, building.means.c_str(), building.time_s);
-  return to_string(c.places[static_cast<std::size_t>(k.from)]) + " -> " +
-         to_string(c.places[static_cast<std::size_t>(k.to)]) + b;
+  std::snprintf(b, sizeof b, ": map %s %.1f s, building %s %.1f s", map.means.c_str(), map.time_s,
+                building.means.c_str(), building.time_s);
+  return case_label(c, i) + b;
 }
 
 }  // namespace

@@ -170,7 +170,6 @@ std::vector<MappingRunMetrics> evaluate_mapping(const MappingEvaluationOptions& 
           frame = run.ground_truth.front().isometry();
         const mapping::MapResult mapped = mapper.finish(true, frame);
         m.munes = map_metrics(mapped, spec, run, job.scenario);
-        if (o.check_routes) m.routes = map_route_metrics(mapped.folder, spec, run, o.routes);
         m.lidar_only = map_metrics(mapper.finish(false), spec, run, job.scenario);
         m.wall_s =
             wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -180,6 +179,8 @@ std::vector<MappingRunMetrics> evaluate_mapping(const MappingEvaluationOptions& 
           mapper.set_loop_closure(off);
           m.ate_without_loops_m = map_metrics(mapper.finish(true), spec, run, job.scenario).ate_m;
         }
+        // Not in wall_s: planning is not mapping.
+        if (o.check_routes) m.routes = map_route_metrics(mapped.folder, spec, run, o.routes);
         if (o.on_run) {
           const std::lock_guard<std::mutex> lock(report);
           o.on_run(m);

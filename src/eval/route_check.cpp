@@ -236,6 +236,12 @@ std::string to_string(const RoutePlace& p) {
   return b;
 }
 
+std::string case_label(const RouteCheck& c, int i) {
+  const RouteCase& k = c.cases[static_cast<std::size_t>(i)];
+  return to_string(c.places[static_cast<std::size_t>(k.from)]) + " -> " +
+         to_string(c.places[static_cast<std::size_t>(k.to)]) + ", " + to_string(k.variant);
+}
+
 const char* to_string(RouteVariant v) {
   switch (v) {
     case RouteVariant::kDefaults:

@@ -425,9 +425,10 @@ NavigationMap voxelize_map_folder(const io::MapFolder& folder, const MapVoxelize
   map.set_lowest_floor(levels.front().label);
   for (std::size_t e = 0; e < map.elevators().size(); ++e)
     for (const Shaft& sh : shafts)
-      if (sh.x == map.elevators()[e].x && sh.y == map.elevators()[e].y)
-        map.set_elevator_id(static_cast<int>(e), sh.spec->id),
-            map.set_floors_served(static_cast<int>(e), sh.stops);
+      if (sh.x == map.elevators()[e].x && sh.y == map.elevators()[e].y) {
+        map.set_elevator_id(static_cast<int>(e), sh.spec->id);
+        map.set_floors_served(static_cast<int>(e), sh.stops);
+      }
   return map;
 }
 

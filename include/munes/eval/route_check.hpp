@@ -109,6 +109,9 @@ struct RouteCheck {
   std::vector<MapRoutes> maps;
 };
 
+/// "F:x,y -> F:x,y, variant" of case i of the check.
+std::string case_label(const RouteCheck& check, int i);
+
 /// Plans every case on the building and on each named map. The cars wait
 /// where the building's cars wait (kDefaults, kNoStairs: a map's car where
 /// the building's car in the same shaft waits, when it serves that floor, as
